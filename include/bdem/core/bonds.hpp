@@ -1,0 +1,106 @@
+#pragma once
+// Structure-of-arrays store of cohesive bonds (MODEL.md 2.2) with the law's
+// history per bond. Broken bonds are compacted out; their records are kept
+// for crack output.
+#include <bdem/core/phase_table.hpp>
+#include <bdem/core/vector.hpp>
+#include <bdem/laws/concepts.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace bdem {
+
+template <class S>
+struct BrokenBond {
+  Index i = 0, j = 0;
+  PairIndex pair = 0;
+  BondFailure mode = BondFailure::none;
+  std::uint64_t step = 0;
+  S time = S(0);
+  Vec3<S> position = Vec3<S>::Zero();  // contact point at breakage
+  S normal_strain = S(0);              // eps_n at breakage
+  S shear_strain = S(0);               // |u_s| / L0 at breakage
+};
+
+template <class S, class State>
+class BondStore {
+public:
+  using Scalar = S;
+  using LawState = State;
+
+  std::vector<Index> i, j;            // particle indices, i < j
+  std::vector<PairIndex> pair;        // phase-pair index in the PhaseTable
+  std::vector<S> length0;             // L0, initial centre distance
+  std::vector<S> area;                // A = pi r_b^2
+  std::vector<S> branch_i;            // fraction of |d| from x_i to the contact point
+  Vec3Column<S> shear_displacement;   // u_s, tangent to the current normal
+  std::vector<State> state;           // law history
+  // Last response, for output (not history).
+  std::vector<S> normal_force;        // sigma_n A, positive in tension
+  std::vector<S> damage;
+
+  std::vector<BrokenBond<S>> broken;  // the crack record
+
+  std::size_t size() const { return i.size(); }
+  bool empty() const { return i.empty(); }
+
+  Index add(Index a, Index b, PairIndex k, S l0, S a_bond, S branch) {
+    if (a > b) {
+      std::swap(a, b);
+      branch = S(1) - branch;
+    }
+    i.push_back(a);
+    j.push_back(b);
+    pair.push_back(k);
+    length0.push_back(l0);
+    area.push_back(a_bond);
+    branch_i.push_back(branch);
+    shear_displacement.push_back(Vec3<S>::Zero());
+    state.push_back(State{});
+    normal_force.push_back(S(0));
+    damage.push_back(S(0));
+    return Index(size() - 1);
+  }
+
+  // Removes the bonds whose flag is set, keeping the order of the rest.
+  // Returns the number removed. (The records go in `broken` beforehand.)
+  std::size_t compact(const std::vector<std::uint8_t>& remove) {
+    std::size_t w = 0;
+    for (std::size_t r = 0; r < size(); ++r) {
+      if (remove[r]) continue;
+      if (w != r) {
+        i[w] = i[r]; j[w] = j[r]; pair[w] = pair[r]; length0[w] = length0[r];
+        area[w] = area[r]; branch_i[w] = branch_i[r];
+        shear_displacement[w] = shear_displacement[r]; state[w] = state[r];
+        normal_force[w] = normal_force[r]; damage[w] = damage[r];
+      }
+      ++w;
+    }
+    const std::size_t removed = size() - w;
+    for (auto* c : {&i, &j}) c->resize(w);
+    pair.resize(w);
+    for (auto* c : {&length0, &area, &branch_i, &normal_force, &damage}) c->resize(w);
+    shear_displacement.resize(w);
+    state.resize(w);
+    return removed;
+  }
+
+  // Renames particle indices after a particle permutation (new k = old order[k]).
+  void renumber(const std::vector<Index>& order) {
+    std::vector<Index> new_index(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) new_index[order[k]] = Index(k);
+    for (std::size_t b = 0; b < size(); ++b) {
+      Index a = new_index[i[b]], c = new_index[j[b]];
+      if (a > c) {
+        std::swap(a, c);
+        branch_i[b] = S(1) - branch_i[b];
+        shear_displacement[b] = -shear_displacement[b];
+      }
+      i[b] = a;
+      j[b] = c;
+    }
+  }
+};
+
+}  // namespace bdem

@@ -1,0 +1,39 @@
+# Every tests/test_*.cpp is one plain CTest executable that fails by exit
+# code; a test that cannot run here (e.g. CGAL missing) exits 77 (skipped).
+file(GLOB BDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src IN LISTS BDEM_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE bdem::bdem bdem_dev_flags)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
+
+# Every public header compiles on its own: one object target and one CTest
+# per header, built on demand by the test.
+file(GLOB_RECURSE BDEM_HEADERS CONFIGURE_DEPENDS
+     RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/bdem/*.hpp)
+foreach(header IN LISTS BDEM_HEADERS)
+  if(NOT BDEM_HAS_CGAL AND header MATCHES "cgal")
+    continue()
+  endif()
+  string(REGEX REPLACE "[/.]" "_" target ${header})
+  set(target "header_${target}")
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/headers/${target}.cpp)
+  file(WRITE ${src}.in "#include <${header}>\n#include <${header}>\nint main() { return 0; }\n")
+  configure_file(${src}.in ${src} COPYONLY)
+  add_executable(${target} EXCLUDE_FROM_ALL ${src})
+  target_link_libraries(${target} PRIVATE bdem::bdem bdem_dev_flags)
+  add_test(NAME ${target}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ${target})
+  set_tests_properties(${target} PROPERTIES LABELS header)
+endforeach()
+
+# A downstream project consumes the installed package (find_package(bdem)).
+add_test(NAME install_and_consume
+         COMMAND ${CMAKE_COMMAND}
+           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600 LABELS install)

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.20)
+project(bdem_downstream LANGUAGES CXX)
+find_package(bdem CONFIG REQUIRED)
+add_executable(downstream main.cpp)
+target_link_libraries(downstream PRIVATE bdem::bdem)
