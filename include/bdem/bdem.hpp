@@ -1,0 +1,20 @@
+#pragma once
+// Umbrella header: the whole library.
+#include <bdem/core/bonds.hpp>
+#include <bdem/core/contacts.hpp>
+#include <bdem/core/error.hpp>
+#include <bdem/core/pair_kinematics.hpp>
+#include <bdem/core/particles.hpp>
+#include <bdem/core/phase_table.hpp>
+#include <bdem/core/vector.hpp>
+#include <bdem/integrate/concepts.hpp>
+#include <bdem/integrate/leapfrog.hpp>
+#include <bdem/integrate/time_step.hpp>
+#include <bdem/laws/concepts.hpp>
+#include <bdem/laws/hertz_mindlin_contact.hpp>
+#include <bdem/laws/linear_contact.hpp>
+#include <bdem/laws/linear_elastic_bond.hpp>
+#include <bdem/packing/bonding.hpp>
+#include <bdem/search/brute_force.hpp>
+#include <bdem/search/concepts.hpp>
+#include <bdem/simulation.hpp>

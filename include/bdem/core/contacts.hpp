@@ -1,0 +1,75 @@
+#pragma once
+// Contact candidates (Verlet list) with their history (MODEL.md 2.4).
+// Candidates are the pairs within r_i + r_j + skin at the last rebuild,
+// in the neighbour search's row order (i ascending, then j ascending).
+// A candidate is a contact while it overlaps and the pair has no intact
+// bond; its shear displacement survives rebuilds and is reset when the
+// pair separates (the contact disappears).
+#include <bdem/core/vector.hpp>
+#include <bdem/search/concepts.hpp>
+
+#include <algorithm>
+#include <vector>
+
+namespace bdem {
+
+template <class S>
+class ContactStore {
+public:
+  std::vector<Index> i, j;
+  Vec3Column<S> shear_displacement;
+  std::vector<std::uint8_t> touching;  // overlapping and not bonded at the last step
+  std::vector<std::uint8_t> bonded;    // the pair has an intact bond
+  std::vector<S> normal_force;         // last repulsive force magnitude, for output
+
+  std::size_t size() const { return i.size(); }
+  std::size_t active() const { return std::size_t(std::count(touching.begin(), touching.end(), 1)); }
+
+  // Replaces the candidates by `pairs`, carrying the history of pairs that
+  // are in both lists. `bond_keys` is the sorted list of intact bond pairs.
+  void rebuild(const PairList& pairs, const std::vector<std::uint64_t>& bond_keys) {
+    std::vector<Index> ni, nj;
+    Vec3Column<S> nus;
+    std::vector<std::uint8_t> ntouch, nbond;
+    ni.reserve(pairs.size());
+    nj.reserve(pairs.size());
+    nus.reserve(pairs.size());
+    std::size_t old = 0;
+    for (std::size_t a = 0; a < pairs.rows(); ++a) {
+      for (Index k = pairs.offsets[a]; k < pairs.offsets[a + 1]; ++k) {
+        const Index b = pairs.neighbours[k];
+        const std::uint64_t key = pair_key(Index(a), b);
+        while (old < size() && pair_key(i[old], j[old]) < key) ++old;
+        const bool kept = old < size() && pair_key(i[old], j[old]) == key;
+        ni.push_back(Index(a));
+        nj.push_back(b);
+        nus.push_back(kept ? shear_displacement[old] : Vec3<S>::Zero());
+        ntouch.push_back(kept ? touching[old] : 0);
+        nbond.push_back(std::binary_search(bond_keys.begin(), bond_keys.end(), key) ? 1 : 0);
+      }
+    }
+    i.swap(ni);
+    j.swap(nj);
+    shear_displacement.swap(nus);
+    touching.swap(ntouch);
+    bonded.swap(nbond);
+    normal_force.assign(size(), S(0));
+  }
+
+  // The bond of pair (a, b), a < b, broke: the pair may now be in contact.
+  void release_bond(Index a, Index b) {
+    const std::uint64_t key = pair_key(a, b);
+    auto lo = std::lower_bound(i.begin(), i.end(), a);
+    for (auto k = std::size_t(lo - i.begin()); k < size() && i[k] == a; ++k)
+      if (pair_key(i[k], j[k]) == key) {
+        bonded[k] = 0;
+        return;
+      }
+  }
+
+  static std::uint64_t pair_key(Index a, Index b) {
+    return (std::uint64_t(a) << 32) | std::uint64_t(b);
+  }
+};
+
+}  // namespace bdem
