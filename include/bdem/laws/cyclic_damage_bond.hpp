@@ -1,0 +1,240 @@
+#pragma once
+// CyclicDamageBond: the bond law of the paper's model (MODEL.md 2.3).
+//
+// Normal part: tension and compression damage on strain envelopes, secant
+// unloading (optionally towards a plastic target), unilateral crack closure
+// with stiffness recovery w_c, compressive residual plateau. Shear part:
+// elastic with constant modulus G = alpha E_b, Mohr-Coulomb limit
+//     tau_lim = xi c + mu(xi) <-sigma_n>,   xi = (1 - D_t)(1 - D_s),
+//     mu(xi)  = mu_r + (mu_b - mu_r) xi    (residual friction once xi -> 0),
+// radial return (slip) above it; cohesion softens with slip.
+// Breakage: xi <= break_tolerance (compression alone never breaks a bond).
+// docs/BOND-LAWS.md gives the equations and the choices made where MODEL.md
+// is silent (how kappa_s is tracked under slip, D with beta_p > 0, ...).
+#include <bdem/core/error.hpp>
+#include <bdem/core/vector.hpp>
+#include <bdem/laws/concepts.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace bdem {
+
+// Shape of a softening branch past the strength (MODEL.md 2.3 "Envelopes").
+// Both shapes share the initial softening slope strength/scale: linear
+// reaches zero (or the residual) at kappa_0 + scale, exponential decays
+// with e-folding strain `scale`.
+enum class SofteningShape : std::uint8_t { linear = 0, exponential = 1 };
+
+inline const char* to_string(SofteningShape s) {
+  return s == SofteningShape::linear ? "linear" : "exponential";
+}
+
+template <class S = double>
+class CyclicDamageBond {
+public:
+  using Scalar = S;
+
+  struct Params {
+    S E_b = S(30e9);                  // normal modulus [Pa]
+    S alpha = S(0.3);                 // G_b / E_b
+    S sigma_t = S(4e6);               // tensile strength [Pa]
+    S tension_softening = S(2e-4);    // tensile softening scale (strain past the peak)
+    S sigma_c = S(40e6);              // compressive strength [Pa]
+    S compression_softening = S(2e-3);// compressive softening scale (strain)
+    S rho_c = S(0.2);                 // residual compressive stress / sigma_c, in [0, 1]
+    S cohesion = S(6e6);              // c [Pa]
+    S mu_b = S(0.6);                  // bond friction coefficient
+    S shear_softening = S(5e-4);      // shear (cohesion) softening scale (shear strain)
+    S mu_r = S(0.4);                  // residual friction coefficient, in [0, mu_b]
+    S w_c = S(1);                     // stiffness recovery on crack closure, in [0, 1]
+    S beta_p = S(0);                  // plastic fraction of the post-peak strain, in [0, 1)
+    SofteningShape softening = SofteningShape::linear;
+    S break_tolerance = S(1e-3);      // break when (1 - D_t)(1 - D_s) <= this, in [0, 1)
+
+    void validate(std::string_view context) const {
+      const std::string c(context);
+      auto name = [&](const char* n) { return c + ": " + n; };
+      require_positive(E_b, name("E_b"));
+      require_positive(alpha, name("alpha"));
+      require_positive(sigma_t, name("sigma_t"));
+      require_positive(tension_softening, name("tension_softening"));
+      require_positive(sigma_c, name("sigma_c"));
+      require_positive(compression_softening, name("compression_softening"));
+      require_in_range(rho_c, S(0), S(1), name("rho_c (residual / sigma_c)"));
+      require_positive(cohesion, name("cohesion"));
+      require_non_negative(mu_b, name("mu_b"));
+      require_non_negative(mu_r, name("mu_r"));
+      require(mu_r <= mu_b, name("mu_r"), mu_r,
+              detail::concat("residual friction must not exceed mu_b = ", mu_b));
+      require_in_range(w_c, S(0), S(1), name("w_c"));
+      require(std::isfinite(beta_p) && beta_p >= S(0) && beta_p < S(1), name("beta_p"), beta_p,
+              "must lie in [0, 1)");
+      require(std::isfinite(break_tolerance) && break_tolerance >= S(0) && break_tolerance < S(1),
+              name("break_tolerance"), break_tolerance, "must lie in [0, 1)");
+      require(softening == SofteningShape::linear || softening == SofteningShape::exponential,
+              name("softening"), int(softening), "must be linear (0) or exponential (1)");
+    }
+
+    S G() const { return alpha * E_b; }
+    S eps_t0() const { return sigma_t / E_b; }        // elastic limit in tension
+    S eps_c0() const { return sigma_c / E_b; }        // elastic limit in compression
+    S gamma_0() const { return cohesion / G(); }      // elastic limit in pure shear
+  };
+
+  // History per bond. kappa_t, kappa_c: largest tensile / compressive
+  // envelope strains reached; kappa_s: largest cohesive shear strain
+  // (|gamma_el| + slip - mu_b <-sigma_n>/G at a slip step); slip: the
+  // accumulated slip (plastic shear strain magnitude). D_*: damages, kept so
+  // that the hot path evaluates no transcendental unless a kappa grows.
+  struct State {
+    S kappa_t = S(0), kappa_c = S(0), kappa_s = S(0), slip = S(0);
+    S D_t = S(0), D_c = S(0), D_s = S(0);
+  };
+
+  // --- envelopes (closed forms, also used by the tests) -------------------
+
+  // Softening function of the strain past the peak x >= 0, in [0, 1].
+  static S soften(const Params& p, S x, S scale) {
+    if (p.softening == SofteningShape::linear) return std::max(S(0), S(1) - x / scale);
+    return std::exp(-x / scale);
+  }
+  // Tensile stress envelope f_t(kappa), kappa >= 0.
+  static S tension_envelope(const Params& p, S kappa) {
+    const S e0 = p.eps_t0();
+    if (kappa <= e0) return p.E_b * kappa;
+    return p.sigma_t * soften(p, kappa - e0, p.tension_softening);
+  }
+  // Compressive stress envelope f_c(kappa) (magnitude), kappa >= 0.
+  static S compression_envelope(const Params& p, S kappa) {
+    const S e0 = p.eps_c0();
+    if (kappa <= e0) return p.E_b * kappa;
+    return p.sigma_c * (p.rho_c + (S(1) - p.rho_c) * soften(p, kappa - e0, p.compression_softening));
+  }
+  // Remaining cohesion fraction 1 - D_s at cohesive shear strain kappa_s.
+  static S cohesion_fraction(const Params& p, S kappa_s) {
+    const S g0 = p.gamma_0();
+    if (kappa_s <= g0) return S(1);
+    return soften(p, kappa_s - g0, p.shear_softening);
+  }
+  // Permanent strains (magnitudes) of the unloading targets.
+  static S tension_plastic_strain(const Params& p, S kappa_t) {
+    return p.beta_p * std::max(S(0), kappa_t - p.eps_t0());
+  }
+  static S compression_plastic_strain(const Params& p, S kappa_c) {
+    return p.beta_p * std::max(S(0), kappa_c - p.eps_c0());
+  }
+  // Damage = loss of the unloading stiffness: 1 - f(kappa) / (E (kappa - eps_p)).
+  // With beta_p = 0 this is MODEL.md's secant loss 1 - f / (E kappa).
+  static S tension_damage(const Params& p, S kappa) {
+    if (kappa <= p.eps_t0()) return S(0);
+    const S f = tension_envelope(p, kappa);
+    return std::clamp(S(1) - f / (p.E_b * (kappa - tension_plastic_strain(p, kappa))), S(0), S(1));
+  }
+  static S compression_damage(const Params& p, S kappa) {
+    if (kappa <= p.eps_c0()) return S(0);
+    const S f = compression_envelope(p, kappa);
+    return std::clamp(S(1) - f / (p.E_b * (kappa - compression_plastic_strain(p, kappa))), S(0),
+                      S(1));
+  }
+  // Shear limit for a state and a normal stress.
+  static S shear_limit(const Params& p, const State& s, S sigma_n) {
+    const S xi = (S(1) - s.D_t) * (S(1) - s.D_s);
+    return xi * p.cohesion + (p.mu_r + (p.mu_b - p.mu_r) * xi) * std::max(S(0), -sigma_n);
+  }
+
+  // --- the kernel -----------------------------------------------------------
+
+  static BondStress<S> respond(const Params& p, State& s, BondStrain<S>& e) {
+    const S E = p.E_b;
+    const S eps = e.normal;
+    S ept = p.beta_p * std::max(S(0), s.kappa_t - p.eps_t0());
+    S epc = p.beta_p * std::max(S(0), s.kappa_c - p.eps_c0());
+    S sigma;
+    if (eps >= ept - epc) {
+      // Tension branch; the tensile envelope strain is measured from the
+      // crushing offset, so that reloading meets the envelope where it left.
+      const S et = eps + epc;
+      if (et > s.kappa_t) {
+        s.kappa_t = et;
+        if (et > p.eps_t0()) {
+          s.D_t = std::max(s.D_t, tension_damage(p, et));
+          ept = tension_plastic_strain(p, et);
+        }
+      }
+      sigma = (S(1) - s.D_t) * (S(1) - s.D_c) * E * (eps - (ept - epc));
+    } else {
+      // Compression branch (crack closed): unilateral recovery w_c.
+      const S ec = ept - eps;
+      if (ec > s.kappa_c) {
+        s.kappa_c = ec;
+        if (ec > p.eps_c0()) {
+          s.D_c = std::max(s.D_c, compression_damage(p, ec));
+          epc = compression_plastic_strain(p, ec);
+        }
+      }
+      sigma = (S(1) - s.D_c) * (S(1) - (S(1) - p.w_c) * s.D_t) * E * (eps - (ept - epc));
+    }
+
+    // Shear: elastic trial with constant G, Mohr-Coulomb radial return.
+    const S G = p.alpha * E;
+    const S fr = std::max(S(0), -sigma);
+    S xi = (S(1) - s.D_t) * (S(1) - s.D_s);
+    S lim = xi * p.cohesion + (p.mu_r + (p.mu_b - p.mu_r) * xi) * fr;
+    const S g2 = e.shear.squaredNorm();
+    if (G * G * g2 > lim * lim) {
+      const S g = std::sqrt(g2);
+      // Cohesive shear strain: a state function that grows only with slip.
+      const S kc = g + s.slip - p.mu_b * fr / G;
+      if (kc > s.kappa_s) {
+        s.kappa_s = kc;
+        s.D_s = std::max(s.D_s, S(1) - cohesion_fraction(p, kc));
+        xi = (S(1) - s.D_t) * (S(1) - s.D_s);
+        lim = xi * p.cohesion + (p.mu_r + (p.mu_b - p.mu_r) * xi) * fr;
+      }
+      const S g_el = lim / G;
+      e.shear *= g_el / g;
+      s.slip += g - g_el;
+    }
+
+    BondStress<S> out;
+    if (xi <= p.break_tolerance) {
+      // Tensile or shear capacity exhausted: the bond is removed now and
+      // carries nothing. Mode: the factor that alone reached the tolerance;
+      // mixed when only their product did.
+      const bool t = (S(1) - s.D_t) <= p.break_tolerance;
+      const bool sh = (S(1) - s.D_s) <= p.break_tolerance;
+      out.failure = t ? BondFailure::tension : (sh ? BondFailure::shear : BondFailure::mixed);
+      if (t && sh) out.failure = s.D_s > s.D_t ? BondFailure::shear : BondFailure::tension;
+      out.damage = S(1);
+      return out;
+    }
+    out.normal = sigma;
+    out.shear = G * e.shear;
+    out.damage = S(1) - xi * (S(1) - s.D_c);
+    return out;
+  }
+
+  static S normal_modulus(const Params& p) { return p.E_b; }
+  static S shear_modulus(const Params& p) { return p.alpha * p.E_b; }
+
+  // 1/2 k (eps - eps_p)^2 with the active branch stiffness, plus 1/2 G gamma_el^2.
+  static S stored_energy_density(const Params& p, const State& s, const BondStrain<S>& e) {
+    const S xi = (S(1) - s.D_t) * (S(1) - s.D_s);
+    if (xi <= p.break_tolerance) return S(0);
+    const S ep = tension_plastic_strain(p, s.kappa_t) - compression_plastic_strain(p, s.kappa_c);
+    const S d = e.normal - ep;
+    const S k = d >= S(0) ? (S(1) - s.D_t) * (S(1) - s.D_c) * p.E_b
+                          : (S(1) - s.D_c) * (S(1) - (S(1) - p.w_c) * s.D_t) * p.E_b;
+    return S(0.5) * k * d * d + S(0.5) * p.alpha * p.E_b * e.shear.squaredNorm();
+  }
+
+  static S damage(const State& s) {
+    return S(1) - (S(1) - s.D_t) * (S(1) - s.D_c) * (S(1) - s.D_s);
+  }
+};
+
+}  // namespace bdem
