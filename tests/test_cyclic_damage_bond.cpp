@@ -1,0 +1,383 @@
+// CyclicDamageBond (MODEL.md 2.3) against closed forms, through the
+// single-bond driver: monotonic envelopes in tension, compression and shear
+// (linear and exponential softening), secant and plastic unloading and
+// reloading, crack closure with w_c = 1 and w_c = 0, the compressive plateau,
+// Mohr-Coulomb growth with compression, breakage step and mode, monotonic
+// damage.
+#include <bdem/laws/cyclic_damage_bond.hpp>
+#include <bdem/laws/single_bond_driver.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+using Law = bdem::CyclicDamageBond<double>;
+using P = Law::Params;
+using Driver = bdem::SingleBondDriver<Law>;
+using V = bdem::Vec3<double>;
+
+namespace {
+int failures = 0;
+int checks = 0;
+
+void check(bool ok, const char* what, double got = 0, double want = 0) {
+  ++checks;
+  if (!ok) {
+    ++failures;
+    if (failures < 40) std::printf("FAIL %s: got %.17g want %.17g\n", what, got, want);
+  }
+}
+// Relative error below tol, with an absolute floor `scale * tol`.
+void near(double got, double want, double scale, const char* what, double tol = 1e-9) {
+  check(std::abs(got - want) <= tol * std::max(std::abs(want), scale), what, got, want);
+}
+
+P base(bdem::SofteningShape shape) {
+  P p;
+  p.E_b = 30e9;
+  p.alpha = 0.25;
+  p.sigma_t = 3e6;          // eps_t0 = 1e-4
+  p.tension_softening = 2e-4;
+  p.sigma_c = 30e6;         // eps_c0 = 1e-3
+  p.compression_softening = 1e-3;
+  p.rho_c = 0.25;
+  p.cohesion = 4.5e6;       // G = 7.5e9, gamma_0 = 6e-4
+  p.mu_b = 0.7;
+  p.shear_softening = 5e-4;
+  p.mu_r = 0.35;
+  p.softening = shape;
+  p.break_tolerance = 1e-3;
+  return p;
+}
+
+double soft(const P& p, double x, double scale) {
+  return p.softening == bdem::SofteningShape::linear ? std::max(0.0, 1 - x / scale)
+                                                     : std::exp(-x / scale);
+}
+// Closed-form envelopes, written independently of the law.
+double ft(const P& p, double k) {
+  const double e0 = p.sigma_t / p.E_b;
+  return k <= e0 ? p.E_b * k : p.sigma_t * soft(p, k - e0, p.tension_softening);
+}
+double fc(const P& p, double k) {
+  const double e0 = p.sigma_c / p.E_b;
+  return k <= e0 ? p.E_b * k
+                 : p.sigma_c * (p.rho_c + (1 - p.rho_c) * soft(p, k - e0, p.compression_softening));
+}
+double hs(const P& p, double k) {
+  const double g0 = p.cohesion / (p.alpha * p.E_b);
+  return k <= g0 ? 1.0 : soft(p, k - g0, p.shear_softening);
+}
+// Smallest x in [lo, hi] with pred(x) true (pred monotone), by bisection.
+double first_true(std::function<bool(double)> pred, double lo, double hi) {
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (pred(m) ? hi : lo) = m;
+  }
+  return hi;
+}
+
+void monotonic_tension(bdem::SofteningShape shape) {
+  const P p = base(shape);
+  Driver d(p, /*phase=*/3);
+  const double de = 1.37e-7;  // not commensurate with the break strain
+  // Break when 1 - D_t = f_t / (E kappa) <= tol (beta_p = 0).
+  const double kb = first_true([&](double k) { return ft(p, k) / (p.E_b * k) <= p.break_tolerance; },
+                               p.sigma_t / p.E_b, 1.0);
+  std::size_t expect_step = 0;
+  for (std::size_t k = 1;; ++k) {
+    const double eps = double(k) * de;
+    const auto& r = d.step(eps);
+    if (eps >= kb && expect_step == 0) expect_step = k - 1;
+    if (r.broken) break;
+    near(r.stress.normal, ft(p, eps), p.sigma_t, "tension envelope");
+    check(r.stress.shear.norm() == 0.0, "tension: no shear stress");
+    near(r.state.D_t, eps <= 1e-4 ? 0.0 : 1 - ft(p, eps) / (p.E_b * eps), 1.0, "D_t secant loss");
+    if (k > 100000) { check(false, "tension never broke"); return; }
+  }
+  check(d.broken(), "tension breaks");
+  check(d.breakage().mode == bdem::BondFailure::tension, "tension failure mode");
+  check(d.breakage().phase == 3, "failure records the phase pair");
+  check(d.breakage().step == expect_step, "breaks at the step the rule says",
+        double(d.breakage().step), double(expect_step));
+  // After breakage: no stress, damage 1, dissipation = all the work.
+  const auto& r = d.step(d.strain().normal - 1e-4);
+  check(r.stress.normal == 0 && r.damage == 1 && r.broken, "broken bond carries nothing");
+  check(d.dissipated() > 0, "breakage dissipates");
+}
+
+void monotonic_compression(bdem::SofteningShape shape) {
+  const P p = base(shape);
+  Driver d(p);
+  const double de = 1.1e-6;
+  double last_Dc = 0;
+  for (int k = 1; k <= 20000; ++k) {  // down to -0.022 = 22 eps_c0
+    const double eps = -de * k;
+    const auto& r = d.step(eps);
+    check(!r.broken, "compression alone never breaks");
+    if (r.broken) return;
+    near(r.stress.normal, -fc(p, -eps), p.sigma_c, "compression envelope");
+    check(r.state.D_c >= last_Dc, "D_c never decreases");
+    last_Dc = r.state.D_c;
+    check(r.state.D_t == 0 && r.state.D_s == 0, "compression: no tensile or shear damage");
+  }
+  // The residual plateau.
+  const double plateau = -p.rho_c * p.sigma_c;
+  if (shape == bdem::SofteningShape::linear)
+    near(d.stress().normal, plateau, p.sigma_c, "compressive residual plateau (linear)");
+  else
+    near(d.stress().normal, plateau, p.sigma_c, "compressive residual plateau (exp)", 1e-8);
+  check(d.state().D_c > 0.95, "crushed bond is heavily damaged", d.state().D_c, 0.95);
+}
+
+// Pure shear at zero normal stress: tau = G gamma, then c h(gamma).
+void monotonic_shear(bdem::SofteningShape shape) {
+  const P p = base(shape);
+  Driver d(p, 1);
+  const double G = p.alpha * p.E_b;
+  const V dir = V(0.6, -0.8, 0).normalized();
+  const double dg = 3.1e-7;
+  // Break when 1 - D_s = h(gamma) <= tol.
+  const double gb = first_true([&](double g) { return hs(p, g) <= p.break_tolerance; },
+                               p.cohesion / G, 1.0);
+  std::size_t expect_step = 0;
+  for (std::size_t k = 1;; ++k) {
+    const double g = dg * double(k);
+    const auto& r = d.step(0.0, g * dir);
+    if (g >= gb && expect_step == 0) expect_step = k - 1;
+    if (r.broken) break;
+    const double want = std::min(G * g, p.cohesion * hs(p, g));
+    near(r.stress.shear.norm(), want, p.cohesion, "shear envelope");
+    near(r.stress.shear.dot(dir), want, p.cohesion, "shear stress along the strain");
+    check(r.stress.normal == 0, "pure shear: no normal stress");
+    if (k > 200000) { check(false, "shear never broke"); return; }
+  }
+  check(d.breakage().mode == bdem::BondFailure::shear, "shear failure mode");
+  check(d.breakage().step == expect_step, "shear breaks at the step the rule says",
+        double(d.breakage().step), double(expect_step));
+  check(d.breakage().phase == 1, "shear failure records the phase pair");
+}
+
+// Shear at a fixed compressive strain: the peak is c + mu_b |sigma_n|, the
+// softening branch is xi c + mu(xi) |sigma_n| with
+// xi = h(gamma - mu_b |sigma_n| / G) and mu(xi) = mu_r + (mu_b - mu_r) xi.
+double shear_under_compression(bdem::SofteningShape shape, double eps_n) {
+  const P p = base(shape);
+  Driver d(p);
+  const double G = p.alpha * p.E_b;
+  d.step(eps_n);
+  const double sn = -p.E_b * eps_n;  // compressive magnitude (elastic)
+  near(d.stress().normal, -sn, p.sigma_c, "held compression");
+  const double dg = 2.3e-7;
+  double peak = 0;
+  for (int k = 1; k <= 20000; ++k) {
+    const double g = dg * k;
+    const auto& r = d.step(eps_n, V(0, 0, g));
+    if (r.broken) {
+      check(r.stress.normal == 0, "broken: no stress");
+      check(d.breakage().mode == bdem::BondFailure::shear, "shear failure under compression");
+      break;
+    }
+    near(r.stress.normal, -sn, p.sigma_c, "normal stress unchanged by shear");
+    const double xi = hs(p, g - p.mu_b * sn / G);
+    const double lim = xi * p.cohesion + (p.mu_r + (p.mu_b - p.mu_r) * xi) * sn;
+    const double want = std::min(G * g, lim);
+    near(r.stress.shear.z(), want, p.cohesion, "Mohr-Coulomb shear envelope");
+    peak = std::max(peak, r.stress.shear.z());
+  }
+  return peak;
+}
+
+void shear_capacity_grows_with_compression() {
+  const P p = base(bdem::SofteningShape::linear);
+  double prev = 0;
+  for (double eps : {0.0, -1e-4, -3e-4, -6e-4}) {
+    const double peak = shear_under_compression(bdem::SofteningShape::linear, eps);
+    shear_under_compression(bdem::SofteningShape::exponential, eps);
+    near(peak, p.cohesion + p.mu_b * (-p.E_b * eps), p.cohesion, "peak = c + mu_b |sigma_n|", 1e-3);
+    check(peak > prev, "shear capacity grows with compression", peak, prev);
+    prev = peak;
+  }
+  // With compression and the cohesion gone, residual friction mu_r remains
+  // (until breakage removes the bond): just before breakage tau ~ mu_r sigma.
+  P q = base(bdem::SofteningShape::exponential);
+  q.break_tolerance = 1e-9;
+  Driver d(q);
+  d.step(-5e-4);
+  const double sn = q.E_b * 5e-4;
+  d.ramp({-5e-4, V(0, 9e-3, 0)}, 20000);
+  check(!d.broken(), "exponential softening: not yet broken at gamma = 9e-3");
+  near(d.stress().shear.norm(), q.mu_r * sn, q.cohesion, "residual friction", 1e-5);
+}
+
+// Secant unloading and reloading in tension, and the plastic target.
+void unload_reload_tension(double beta_p) {
+  P p = base(bdem::SofteningShape::exponential);
+  p.beta_p = beta_p;
+  Driver d(p);
+  const double e0 = p.sigma_t / p.E_b;
+  const double kappa = 2.5e-4;
+  d.ramp({kappa}, 500);
+  near(d.stress().normal, ft(p, kappa), p.sigma_t, "on the envelope before unloading");
+  const double ep = beta_p * (kappa - e0);
+  const double k_un = ft(p, kappa) / (kappa - ep);
+  const auto Dt = d.state().D_t;
+  near(Dt, 1 - k_un / p.E_b, 1.0, "D_t = loss of the unloading stiffness");
+  // Unload to zero strain.
+  for (const auto& r : d.ramp({0.0}, 250)) {
+    const double e = r.prescribed.normal;
+    const double want = e >= ep ? k_un * (e - ep) : p.E_b * (e - ep);  // w_c = 1 below ep
+    near(r.stress.normal, want, p.sigma_t, beta_p > 0 ? "plastic unloading" : "secant unloading");
+    check(r.state.D_t == Dt && r.state.kappa_t == kappa, "unloading freezes the history");
+  }
+  if (beta_p > 0) {
+    // The stress-free strain is the plastic target.
+    Driver q(p);
+    q.ramp({kappa}, 500);
+    q.ramp({ep}, 100);
+    near(q.stress().normal, 0.0, p.sigma_t, "zero stress at the plastic target");
+  }
+  // Reload: retraces the unloading line, then continues on the envelope.
+  for (const auto& r : d.ramp({4e-4}, 300)) {
+    const double e = r.prescribed.normal;
+    const double want = e <= kappa ? (e >= ep ? k_un * (e - ep) : p.E_b * (e - ep)) : ft(p, e);
+    near(r.stress.normal, want, p.sigma_t, "reloading retraces, then meets the envelope");
+  }
+}
+
+void unload_reload_compression(double beta_p) {
+  P p = base(bdem::SofteningShape::linear);
+  p.beta_p = beta_p;
+  Driver d(p);
+  const double e0 = p.sigma_c / p.E_b;
+  const double kappa = 1.6e-3;
+  d.ramp({-kappa}, 800);
+  near(d.stress().normal, -fc(p, kappa), p.sigma_c, "compression envelope before unloading");
+  const double ep = beta_p * (kappa - e0);
+  const double k_un = fc(p, kappa) / (kappa - ep);
+  for (const auto& r : d.ramp({-ep}, 200)) {
+    const double e = -r.prescribed.normal;  // compressive magnitude
+    near(r.stress.normal, -k_un * (e - ep), p.sigma_c, "compressive unloading line");
+  }
+  near(d.stress().normal, 0.0, p.sigma_c, "stress-free at the compressive plastic target");
+  // Into tension from the crushed state: stiffness (1 - D_c) E = k_un.
+  d.step(-ep + 1e-5);
+  near(d.stress().normal, k_un * 1e-5, p.sigma_c, "tension stiffness (1-D_t)(1-D_c)E after crushing");
+  for (const auto& r : d.ramp({-2e-3}, 400)) {
+    const double e = -r.prescribed.normal;
+    const double want = e <= kappa ? -k_un * (e - ep) : -fc(p, e);
+    near(r.stress.normal, want, p.sigma_c, "compressive reloading retraces, then the envelope");
+  }
+}
+
+// Tension -> compression: full stiffness with w_c = 1, (1 - D_t) E with
+// w_c = 0; stress continuous through zero.
+void crack_closure(double w_c) {
+  P p = base(bdem::SofteningShape::linear);
+  p.w_c = w_c;
+  Driver d(p);
+  d.ramp({2e-4}, 400);
+  const double Dt = d.state().D_t;
+  check(Dt > 0.5, "tension damage before closure", Dt, 0.5);
+  const double kc = (1 - (1 - w_c) * Dt) * p.E_b;
+  const double kt = (1 - Dt) * p.E_b;
+  for (const auto& r : d.ramp({-2e-4}, 400)) {
+    const double e = r.prescribed.normal;
+    near(r.stress.normal, e >= 0 ? kt * e : kc * e, p.sigma_t, "closure: stiffness by branch");
+  }
+  // Continuity at the reversal point: |sigma(+-delta)| <= E delta.
+  Driver c(p);
+  c.ramp({2e-4}, 400);
+  c.ramp({1e-12}, 50);
+  const double sp = c.stress().normal;
+  c.step(-1e-12);
+  const double sm = c.stress().normal;
+  check(std::abs(sp - sm) <= p.E_b * 2e-12 * 1.0000001, "stress continuous across reversal", sp, sm);
+  if (w_c == 1) near(-sm / 1e-12, p.E_b, p.E_b, "w_c = 1: full compressive stiffness", 1e-6);
+  else near(-sm / 1e-12, (1 - Dt) * p.E_b, p.E_b, "w_c = 0: degraded compressive stiffness", 1e-6);
+  // Back into tension: the secant again, damage unchanged.
+  c.step(1e-4);
+  near(c.stress().normal, kt * 1e-4, p.sigma_t, "reopening follows the tension secant");
+  check(c.state().D_t == Dt, "closure does not heal or damage");
+}
+
+// Mixed mode: the tensile factor alone and the shear factor alone are above
+// the tolerance, their product is not.
+void mixed_failure() {
+  P p = base(bdem::SofteningShape::linear);
+  Driver d(p, 2);
+  // Tension damage to 1 - D_t = 0.05.
+  const double kt = first_true([&](double k) { return ft(p, k) / (p.E_b * k) <= 0.05; }, 1e-4, 1.0);
+  d.ramp({kt * 1.0000001}, 200);
+  const double xt = 1 - d.state().D_t;
+  check(xt < 0.0501 && xt > 0.049, "tension damage set", xt, 0.05);
+  d.ramp({0.0}, 50);
+  d.ramp({0.0, V(1e-2, 0, 0)}, 40000);
+  check(d.broken(), "damaged bond breaks in shear");
+  check(d.breakage().mode == bdem::BondFailure::mixed, "mode mixed");
+  check(d.breakage().phase == 2, "mixed records the phase");
+  // The shear factor at breakage: 1 - D_s <= tol / (1 - D_t), and > tol.
+}
+
+// Damage variables never decrease along a cyclic path with all modes.
+void damage_monotone() {
+  for (auto shape : {bdem::SofteningShape::linear, bdem::SofteningShape::exponential}) {
+    P p = base(shape);
+    p.beta_p = 0.3;
+    p.w_c = 0.5;
+    Driver d(p);
+    Law::State prev{};
+    for (int k = 0; k < 4000 && !d.broken(); ++k) {
+      const double t = k * 0.01;
+      const auto& r = d.step(1.5e-4 * std::sin(t) * (1 + 0.002 * k) - 2e-4 * std::sin(0.37 * t),
+                             V(4e-4 * std::sin(0.7 * t) * (1 + 0.001 * k), 1e-4 * std::cos(t), 0));
+      if (r.broken) break;
+      check(r.state.D_t >= prev.D_t && r.state.D_c >= prev.D_c && r.state.D_s >= prev.D_s,
+            "damage never decreases");
+      check(r.state.kappa_t >= prev.kappa_t && r.state.kappa_c >= prev.kappa_c &&
+                r.state.kappa_s >= prev.kappa_s && r.state.slip >= prev.slip,
+            "history never decreases");
+      check(r.dissipated >= -1e-9 * std::max(1.0, std::abs(r.work)), "dissipation >= 0", r.dissipated);
+      prev = r.state;
+    }
+  }
+}
+
+// Shear slip is a radial return: the corrected elastic strain stays
+// parallel to the trial and the stress is G times it.
+void slip_direction() {
+  P p = base(bdem::SofteningShape::linear);
+  Driver d(p);
+  d.ramp({0.0, V(3e-4, 4e-4, 0)}, 100);  // |gamma| = 5e-4 < gamma_0: elastic
+  near(d.stress().shear.norm(), p.alpha * p.E_b * 5e-4, p.cohesion, "elastic shear");
+  d.ramp({0.0, V(3e-4, 4e-4, 0) * 2.0}, 100);  // past gamma_0 = 6e-4: slip
+  const V el = d.shear_elastic();
+  check(std::abs(el.normalized().dot(V(0.6, 0.8, 0)) - 1) < 1e-12, "slip keeps the direction");
+  near(d.stress().shear.norm(), p.cohesion * hs(p, 1e-3), p.cohesion, "slipped stress on envelope");
+  near(d.state().slip + el.norm(), 1e-3, 1e-3, "slip + elastic = total on a monotone path");
+  // Unload in shear: elastic with G from the slipped state.
+  d.step(0.0, V(3e-4, 4e-4, 0) * 1.9);
+  near(d.stress().shear.norm(), p.cohesion * hs(p, 1e-3) - p.alpha * p.E_b * 0.5e-4 * 1.0,
+       p.cohesion, "shear unloads elastically");
+}
+}  // namespace
+
+int main() {
+  for (auto shape : {bdem::SofteningShape::linear, bdem::SofteningShape::exponential}) {
+    monotonic_tension(shape);
+    monotonic_compression(shape);
+    monotonic_shear(shape);
+  }
+  shear_capacity_grows_with_compression();
+  unload_reload_tension(0.0);
+  unload_reload_tension(0.4);
+  unload_reload_compression(0.0);
+  unload_reload_compression(0.3);
+  crack_closure(1.0);
+  crack_closure(0.0);
+  mixed_failure();
+  damage_monotone();
+  slip_direction();
+  std::printf("%d checks, %d failures\n", checks, failures);
+  return failures == 0 ? 0 : 1;
+}
