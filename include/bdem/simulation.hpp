@@ -76,7 +76,18 @@ struct EnergyLedger {
   S damping_dissipated = S(0);
   S friction_dissipated = S(0);
   S gravity_work = S(0);
-  S boundary_work = S(0);   // added by boundaries (platens)
+  S boundary_work = S(0);   // work of the boundaries on the sample (platens)
+  S bond_work = S(0);       // work done on the bonds (intact and broken)
+  S boundary_stored = S(0); // elastic energy in boundary contacts, set by boundaries
+
+  // Energy dissipated by bond damage: work on the bonds not stored in them.
+  S bond_dissipated() const { return bond_work - bond_stored; }
+  // External work minus everything it went into; ~0 when the books close.
+  S balance_error() const {
+    return boundary_work + gravity_work -
+           (kinetic + bond_work + contact_stored + boundary_stored + damping_dissipated +
+            friction_dissipated);
+  }
 };
 
 template <SimulationModel Model>
@@ -213,6 +224,8 @@ public:
   const SimulationSettings<S>& settings() const { return settings_; }
   const EnergyLedger<S>& energy() const { return energy_; }
   void add_boundary_work(S work) { energy_.boundary_work += work; }
+  void add_friction_dissipation(S work) { energy_.friction_dissipated += work; }
+  void set_boundary_stored_energy(S stored) { energy_.boundary_stored = stored; }
   std::uint64_t step_count() const { return step_; }
   S time() const { return time_; }
   bool time_step_forced() const { return dt_forced_; }
@@ -259,7 +272,7 @@ private:
   void bond_forces() {
     auto& P = particles_;
     auto& B = bonds_;
-    S stored = 0;
+    S stored = 0, work = 0;
     bool any_broken = false;
     remove_.assign(B.size(), 0);
     for (std::size_t b = 0; b < B.size(); ++b) {
@@ -278,17 +291,20 @@ private:
       P.force[i] -= force_j;
       P.torque[j] += f.arm_j.cross(force_j);
       P.torque[i] -= f.arm_i.cross(force_j);
+      // Power into the bond: -F_j . (v_j - v_i) at the contact point.
+      work -= force_j.dot(f.relative_velocity);
       B.normal_force[b] = s.normal * area;
       B.damage[b] = s.damage;
       stored += BondLawType::stored_energy_density(params, B.state[b], e) * area * l0;
       if (s.failure != BondFailure::none) {
         remove_[b] = 1;
         any_broken = true;
-        B.broken.push_back({i, j, B.pair[b], s.failure, step_, time_,
+        B.broken.push_back({B.id[b], i, j, B.pair[b], s.failure, step_, time_,
                             P.position[i] + f.arm_i, e.normal, e.shear.norm()});
       }
     }
     energy_.bond_stored = stored;
+    energy_.bond_work += work * dt_;
     if (any_broken) {
       for (std::size_t b = 0; b < B.size(); ++b)
         if (remove_[b]) contacts_.release_bond(B.i[b], B.j[b]);

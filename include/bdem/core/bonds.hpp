@@ -13,6 +13,7 @@ namespace bdem {
 
 template <class S>
 struct BrokenBond {
+  Index id = 0;                        // the bond's stable identity
   Index i = 0, j = 0;
   PairIndex pair = 0;
   BondFailure mode = BondFailure::none;
@@ -29,6 +30,7 @@ public:
   using Scalar = S;
   using LawState = State;
 
+  std::vector<Index> id;              // stable identity (creation order), survives compaction
   std::vector<Index> i, j;            // particle indices, i < j
   std::vector<PairIndex> pair;        // phase-pair index in the PhaseTable
   std::vector<S> length0;             // L0, initial centre distance
@@ -44,12 +46,15 @@ public:
 
   std::size_t size() const { return i.size(); }
   bool empty() const { return i.empty(); }
+  // Bonds ever created (intact + broken): the range of `id`.
+  std::size_t created() const { return created_; }
 
   Index add(Index a, Index b, PairIndex k, S l0, S a_bond, S branch) {
     if (a > b) {
       std::swap(a, b);
       branch = S(1) - branch;
     }
+    id.push_back(Index(created_++));
     i.push_back(a);
     j.push_back(b);
     pair.push_back(k);
@@ -70,7 +75,7 @@ public:
     for (std::size_t r = 0; r < size(); ++r) {
       if (remove[r]) continue;
       if (w != r) {
-        i[w] = i[r]; j[w] = j[r]; pair[w] = pair[r]; length0[w] = length0[r];
+        id[w] = id[r]; i[w] = i[r]; j[w] = j[r]; pair[w] = pair[r]; length0[w] = length0[r];
         area[w] = area[r]; branch_i[w] = branch_i[r];
         shear_displacement[w] = shear_displacement[r]; state[w] = state[r];
         normal_force[w] = normal_force[r]; damage[w] = damage[r];
@@ -78,7 +83,7 @@ public:
       ++w;
     }
     const std::size_t removed = size() - w;
-    for (auto* c : {&i, &j}) c->resize(w);
+    for (auto* c : {&id, &i, &j}) c->resize(w);
     pair.resize(w);
     for (auto* c : {&length0, &area, &branch_i, &normal_force, &damage}) c->resize(w);
     shear_displacement.resize(w);
@@ -101,6 +106,9 @@ public:
       j[b] = c;
     }
   }
+
+private:
+  std::size_t created_ = 0;
 };
 
 }  // namespace bdem

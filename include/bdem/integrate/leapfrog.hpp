@@ -30,7 +30,7 @@ struct Leapfrog {
     S kinetic = 0, damping = 0, gravity = 0, max_move2 = 0;
     const std::size_t n = p.size();
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static) reduction(+ : kinetic, damping, gravity) reduction(max : max_move2)
+#pragma omp parallel for schedule(static) reduction(+ : kinetic, damping, gravity) reduction(max : max_move2) if (n >= 20000)
 #endif
     for (std::size_t i = 0; i < n; ++i) {
       const S m = p.mass[i], I = p.inertia[i];

@@ -1,0 +1,182 @@
+#pragma once
+// Uniaxial compression rig (MODEL.md 4): two rigid platens normal to z, the
+// bottom one fixed, the top one driven by a Protocol at a prescribed strain
+// rate. Measurements, compression positive:
+//   axial strain  = platen approach / initial height H0,
+//   axial stress  = mean platen force / initial cross-section A0,
+//   lateral strain = mean radial displacement / mean initial radius of the
+//                    mantle particles near mid-height (positive: expansion).
+// The rig is a boundary of the Simulation: each step it applies the platen
+// forces, measures, moves to the next protocol segment when the current
+// one is done, and moves the top platen.
+#include <bdem/core/error.hpp>
+#include <bdem/rig/platen.hpp>
+#include <bdem/rig/protocol.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace bdem {
+
+template <class S>
+struct RigSettings {
+  S strain_rate = S(0.1);   // platen speed / H0 [1/s], loading and unloading
+  S area = S(0);            // A0 [m^2]; 0: pi R^2 of the sample's radial extent (cylinder)
+  S mantle_band = S(0.2);   // height of the mid-height band for lateral strain, / H0
+  S mantle_depth = S(2);    // mantle: within this many mean radii of the outer surface
+
+  void validate() const {
+    require_positive(strain_rate, "rig strain_rate");
+    require_non_negative(area, "rig area");
+    require_in_range(mantle_band, S(0.01), S(1), "rig mantle_band");
+    require_positive(mantle_depth, "rig mantle_depth");
+  }
+};
+
+template <class Sim>
+class CompressionRig {
+public:
+  using S = typename Sim::Scalar;
+  using Law = typename Sim::ContactLawType;
+  using PlatenType = Platen<Law>;
+
+  CompressionRig(Sim& sim, Protocol protocol, RigSettings<S> settings,
+                 const typename Law::Params& platen_contact)
+      : sim_(sim), protocol_(std::move(protocol)), settings_(settings),
+        bottom_(lowest(sim.particles()), +1, platen_contact),
+        top_(highest(sim.particles()), -1, platen_contact) {
+    settings_.validate();
+    protocol_.validate("protocol");
+    const auto& p = sim.particles();
+    require(p.size() >= 2, "rig particle count", p.size(), "a sample needs particles");
+    height0_ = top_.position() - bottom_.position();
+    // Axis through the centroid; radial extent for the default area.
+    Vec3<S> c = Vec3<S>::Zero();
+    for (const auto& x : p.position) c += x;
+    c /= S(p.size());
+    axis_ = {c.x(), c.y()};
+    S reach = 0, mean_r = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      reach = std::max(reach, radial(p.position[k]) + p.radius[k]);
+      mean_r += p.radius[k] / S(p.size());
+    }
+    area0_ = settings_.area > S(0) ? settings_.area : pi<S> * reach * reach;
+    const S mid = S(0.5) * (top_.position() + bottom_.position());
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (std::abs(p.position[k].z() - mid) <= S(0.5) * settings_.mantle_band * height0_ &&
+          radial(p.position[k]) + p.radius[k] >= reach - settings_.mantle_depth * mean_r) {
+        mantle_.push_back(Index(k));
+        mantle_r0_.push_back(radial(p.position[k]));
+      }
+    require(!mantle_.empty(), "rig mantle particles", 0, "none found near mid-height");
+    sim.add_boundary(typename Sim::Boundary{
+        [this](Sim& s) { apply(s); },
+        [this](const Sim& s, std::vector<S>& k) {
+          bottom_.add_stiffness(s.particles(), k);
+          top_.add_stiffness(s.particles(), k);
+        }});
+    start_segment(0);
+  }
+  CompressionRig(const CompressionRig&) = delete;
+  CompressionRig& operator=(const CompressionRig&) = delete;
+
+  bool finished() const { return segment_ >= protocol_.segments.size(); }
+  std::size_t segment() const { return segment_; }
+  const Protocol& protocol() const { return protocol_; }
+  // Cycle number: 1 + the number of completed unloadings.
+  std::size_t cycle() const { return cycle_; }
+
+  S height0() const { return height0_; }
+  S area0() const { return area0_; }
+  S strain() const { return (height0_ - (top_.position() - bottom_.position())) / height0_; }
+  S stress() const { return S(0.5) * (top_.force() + bottom_.force()) / area0_; }
+  S top_stress() const { return top_.force() / area0_; }
+  S bottom_stress() const { return bottom_.force() / area0_; }
+  S lateral_strain() const {
+    S sum = 0, sum0 = 0;
+    const auto& x = sim_.particles().position;
+    for (std::size_t m = 0; m < mantle_.size(); ++m) {
+      sum += radial(x[mantle_[m]]) - mantle_r0_[m];
+      sum0 += mantle_r0_[m];
+    }
+    return sum / sum0;
+  }
+  S platen_stored_energy() const { return top_.stored_energy() + bottom_.stored_energy(); }
+  std::size_t mantle_count() const { return mantle_.size(); }
+  const PlatenType& top() const { return top_; }
+  const PlatenType& bottom() const { return bottom_; }
+  const RigSettings<S>& settings() const { return settings_; }
+  // Set when the segment changed in the last step (outputs record the turn).
+  bool segment_changed() const { return changed_; }
+
+private:
+  static S lowest(const ParticleStore<S>& p) {
+    S z = std::numeric_limits<S>::infinity();
+    for (std::size_t k = 0; k < p.size(); ++k) z = std::min(z, p.position[k].z() - p.radius[k]);
+    return z;
+  }
+  static S highest(const ParticleStore<S>& p) {
+    S z = -std::numeric_limits<S>::infinity();
+    for (std::size_t k = 0; k < p.size(); ++k) z = std::max(z, p.position[k].z() + p.radius[k]);
+    return z;
+  }
+  S radial(const Vec3<S>& x) const { return std::hypot(x.x() - axis_[0], x.y() - axis_[1]); }
+
+  void start_segment(std::size_t k) {
+    segment_ = k;
+    segment_time_ = S(0);
+    if (finished()) {
+      top_.set_velocity(S(0));
+      return;
+    }
+    const S speed = settings_.strain_rate * height0_;
+    switch (protocol_.segments[k].kind) {
+      case SegmentKind::load_to_strain: top_.set_velocity(-speed); break;
+      case SegmentKind::unload_to_stress: top_.set_velocity(+speed); break;
+      case SegmentKind::hold: top_.set_velocity(S(0)); break;
+    }
+  }
+
+  bool segment_done() const {
+    const Segment& s = protocol_.segments[segment_];
+    switch (s.kind) {
+      case SegmentKind::load_to_strain: return strain() >= S(s.target);
+      // Unloading ends at sigma_min, or if the platen lost the sample.
+      case SegmentKind::unload_to_stress: return stress() <= S(s.target) || strain() <= S(0);
+      case SegmentKind::hold: return segment_time_ >= S(s.target);
+    }
+    return true;
+  }
+
+  void apply(Sim& sim) {
+    const S dt = sim.time_step();
+    auto [w_bottom, slip_bottom] = bottom_.apply(sim.particles(), dt);
+    auto [w_top, slip_top] = top_.apply(sim.particles(), dt);
+    sim.add_boundary_work(w_bottom + w_top);
+    sim.add_friction_dissipation(slip_bottom + slip_top);
+    sim.set_boundary_stored_energy(platen_stored_energy());
+    changed_ = false;
+    if (!finished() && segment_done()) {
+      if (protocol_.segments[segment_].kind == SegmentKind::unload_to_stress) ++cycle_;
+      start_segment(segment_ + 1);
+      changed_ = true;
+    }
+    top_.advance(dt);
+    segment_time_ += dt;
+  }
+
+  Sim& sim_;
+  Protocol protocol_;
+  RigSettings<S> settings_;
+  PlatenType bottom_, top_;
+  S height0_ = 0, area0_ = 0;
+  std::array<S, 2> axis_{};
+  std::vector<Index> mantle_;
+  std::vector<S> mantle_r0_;
+  std::size_t segment_ = 0, cycle_ = 1;
+  S segment_time_ = 0;
+  bool changed_ = false;
+};
+
+}  // namespace bdem
