@@ -67,7 +67,9 @@ public:
                 "must be > 1 with the linear damLaw (epsFracture > epsCrackOnset)");
       require_positive(omegaThreshold, c + ": omegaThreshold");
       require_finite(epsSoft, c + ": epsSoft");
-      if (epsSoft < S(0)) require_in_range(relKnSoft, S(0), S(1), c + ": relKnSoft");
+      if (epsSoft < S(0))
+        require(std::isfinite(relKnSoft) && relKnSoft > S(0) && relKnSoft <= S(1), c + ": relKnSoft",
+                relKnSoft, "must lie in (0, 1] when epsSoft < 0");
       require_non_negative(equivStrainShearContrib, c + ": equivStrainShearContrib");
     }
     // frictionAngle in radians, in [0, pi/2).
@@ -84,6 +86,7 @@ public:
     S kappaD = S(0);  // largest equivalent strain
     S omega = S(0);   // damage, non-decreasing
     S epsNPl = S(0);  // plastic normal strain (compressive softening only)
+    bool broken = false;
   };
 
   // YADE's funcG.
@@ -130,6 +133,7 @@ public:
     if (epsN > S(0) && s.omega > p.omegaThreshold) {
       out.failure = BondFailure::tension;
       out.damage = S(1);
+      s.broken = true;
       return out;
     }
     out.normal = sigmaN;
@@ -141,6 +145,7 @@ public:
   static S normal_modulus(const Params& p) { return p.young; }
   static S shear_modulus(const Params& p) { return p.poisson * p.young; }
   static S stored_energy_density(const Params& p, const State& s, const BondStrain<S>& e) {
+    if (s.broken) return S(0);
     const S el = e.normal - s.epsNPl;
     const S k = (S(1) - (el > S(0) ? s.omega : S(0))) * p.young;
     return S(0.5) * k * el * el + S(0.5) * p.poisson * p.young * e.shear.squaredNorm();

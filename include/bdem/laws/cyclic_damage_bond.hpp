@@ -66,6 +66,7 @@ public:
       require_positive(compression_softening, name("compression_softening"));
       require_in_range(rho_c, S(0), S(1), name("rho_c (residual / sigma_c)"));
       require_positive(cohesion, name("cohesion"));
+      require_positive(shear_softening, name("shear_softening"));
       require_non_negative(mu_b, name("mu_b"));
       require_non_negative(mu_r, name("mu_r"));
       require(mu_r <= mu_b, name("mu_r"), mu_r,

@@ -50,15 +50,18 @@ public:
     S G() const { return young / kratio; }
   };
 
-  // Elastic-brittle: no history (the shear strain lives in the bond store).
-  struct State {};
+  // Elastic-brittle: no history but the breakage flag (the shear strain
+  // lives in the bond store).
+  struct State {
+    bool broken = false;
+  };
 
   // Shear strength at a normal stress (>= 0).
   static S shear_strength(const Params& p, S sigma_n) {
     return std::max(S(0), p.cohesion - sigma_n * p.friction_coefficient);
   }
 
-  static BondStress<S> respond(const Params& p, State&, BondStrain<S>& e) {
+  static BondStress<S> respond(const Params& p, State& s, BondStrain<S>& e) {
     BondStress<S> out;
     const S sigma = p.young * e.normal;
     const S G = p.young / p.kratio;
@@ -72,17 +75,19 @@ public:
       out.shear = G * e.shear;
       return out;
     }
+    s.broken = true;
     out.damage = S(1);
     return out;
   }
 
   static S normal_modulus(const Params& p) { return p.young; }
   static S shear_modulus(const Params& p) { return p.young / p.kratio; }
-  static S stored_energy_density(const Params& p, const State&, const BondStrain<S>& e) {
+  static S stored_energy_density(const Params& p, const State& s, const BondStrain<S>& e) {
+    if (s.broken) return S(0);
     return S(0.5) * p.young * e.normal * e.normal +
            S(0.5) * (p.young / p.kratio) * e.shear.squaredNorm();
   }
-  static S damage(const State&) { return S(0); }
+  static S damage(const State& s) { return s.broken ? S(1) : S(0); }
 };
 
 }  // namespace bdem

@@ -12,6 +12,15 @@
 //               vector times total shear strain increment),
 //   stored    = L::stored_energy_density after the step,
 //   dissipated = work - stored.
+// Two refinements keep the trapezoid honest on coarse steps; they evaluate
+// the law on copies of the pre-step state (the kernel is pure) and change
+// only the energy record, never the state, which always comes from one
+// respond per step as in the engine:
+//  * a step in which the normal stress changes sign is integrated in two
+//    parts, split where it crosses zero (the unilateral law has different
+//    stiffnesses on the two sides of the crossing);
+//  * a step in which the bond breaks is integrated up to the breaking point
+//    (found by bisection); the energy stored there is released (dissipated).
 // Once the law reports a failure the bond is gone: stresses and stored
 // energy are zero from that step on and the failure (mode, step, strains,
 // and the phase-pair index given by the user) is kept.
@@ -73,12 +82,46 @@ public:
     BondStep<L>& r = last_;
     r.prescribed = target;
     if (!broken_) {
+      const State before = state_;
+      const S d_normal = target.normal - total_.normal;
+      const Vec3<S> d_shear = target.shear - total_.shear;
       BondStrain<S> e;
       e.normal = target.normal;
-      e.shear = shear_el_ + (target.shear - total_.shear);
+      e.shear = shear_el_ + d_shear;
       const BondStress<S> st = L::respond(params_, state_, e);
-      work_ += S(0.5) * (last_stress_.normal + st.normal) * (target.normal - total_.normal) +
-               S(0.5) * (last_stress_.shear + st.shear).dot(target.shear - total_.shear);
+      if (st.failure != BondFailure::none) {
+        // Work up to the breaking point t* (last intact point of the step).
+        S lo = S(0), hi = S(1);
+        BondStress<S> at = last_stress_;
+        for (int it = 0; it < 60; ++it) {
+          const S t = S(0.5) * (lo + hi);
+          const BondStress<S> s = evaluate(before, t, d_normal, d_shear);
+          if (s.failure == BondFailure::none) {
+            lo = t;
+            at = s;
+          } else {
+            hi = t;
+          }
+        }
+        work_ += S(0.5) * (last_stress_.normal + at.normal) * lo * d_normal +
+                 S(0.5) * (last_stress_.shear + at.shear).dot(lo * d_shear);
+      } else if (last_stress_.normal * st.normal < S(0)) {
+        // Normal stress reversal: split the normal work where it crosses zero.
+        S lo = S(0), hi = S(1);
+        const bool positive_first = last_stress_.normal > S(0);
+        for (int it = 0; it < 60; ++it) {
+          const S t = S(0.5) * (lo + hi);
+          const S sn = evaluate(before, t, d_normal, d_shear).normal;
+          ((sn > S(0)) == positive_first && sn != S(0) ? lo : hi) = t;
+        }
+        const S t0 = S(0.5) * (lo + hi);
+        work_ += S(0.5) * last_stress_.normal * t0 * d_normal +
+                 S(0.5) * st.normal * (S(1) - t0) * d_normal +
+                 S(0.5) * (last_stress_.shear + st.shear).dot(d_shear);
+      } else {
+        work_ += S(0.5) * (last_stress_.normal + st.normal) * d_normal +
+                 S(0.5) * (last_stress_.shear + st.shear).dot(d_shear);
+      }
       if (st.failure != BondFailure::none) {
         broken_ = true;
         brk_.mode = st.failure;
@@ -152,6 +195,15 @@ public:
   PairIndex phase() const { return phase_; }
 
 private:
+  // The law's response at fraction t of the current step, from `before`.
+  BondStress<S> evaluate(const State& before, S t, S d_normal, const Vec3<S>& d_shear) const {
+    State copy = before;
+    BondStrain<S> e;
+    e.normal = total_.normal + t * d_normal;
+    e.shear = shear_el_ + t * d_shear;
+    return L::respond(params_, copy, e);
+  }
+
   Params params_;
   PairIndex phase_;
   State state_{};
