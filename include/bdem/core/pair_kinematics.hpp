@@ -5,7 +5,7 @@
 // displacement u_s: it is kept tangent to the current normal (projected
 // and rescaled to its old length, i.e. rotated with the normal), turned with
 // the mean spin about the normal (twist), then incremented by v_t dt, as in
-// PFC and YADE. A rigid-body motion therefore leaves |u_s| unchanged and
+// PFC and YADE (Smilauer et al., Yade documentation, "ScGeom"). A rigid-body motion therefore leaves |u_s| unchanged and
 // adds nothing to it.
 #include <bdem/core/vector.hpp>
 
@@ -41,15 +41,17 @@ template <class S>
 inline void advance_shear_displacement(Vec3<S>& u_s, const PairFrame<S>& f, const Vec3<S>& wi,
                                        const Vec3<S>& wj, S dt) {
   const Vec3<S>& n = f.normal;
-  const S length = u_s.norm();
-  if (length > S(0)) {
-    // Rotate with the normal: drop the normal component, keep the length.
+  const S length2 = u_s.squaredNorm();
+  if (length2 > S(0)) {
+    // Rotate with the normal (drop the normal component) and twist with
+    // the mean spin about it (first-order rotation n x t), then restore
+    // the length: a rotation never changes |u_s|. Per step the direction
+    // error is second order in the rotation angle, which is ~1e-8 rad in
+    // quasi-static runs.
     Vec3<S> t = u_s - u_s.dot(n) * n;
-    const S tl = t.norm();
-    if (tl > S(0)) t *= length / tl;
-    // Twist with the mean spin about the normal (a rotation, length kept).
-    const S angle = S(0.5) * (wi + wj).dot(n) * dt;
-    if (angle != S(0)) t = Eigen::AngleAxis<S>(angle, n) * t;
+    t += (S(0.5) * (wi + wj).dot(n) * dt) * n.cross(t);
+    const S t2 = t.squaredNorm();
+    if (t2 > S(0)) t *= std::sqrt(length2 / t2);
     u_s = t;
   }
   const Vec3<S>& v = f.relative_velocity;
