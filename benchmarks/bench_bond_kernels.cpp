@@ -182,7 +182,7 @@ BDEM_BENCH_INLINE void bond_kernel(const Sample& s, std::size_t b, const typenam
   const V xi = s.x[i], xj = s.x[j];
   const V d = xj - xi;
   const S dist = d.norm();
-  const V n = d / dist;
+  const V n = d * (S(1) / dist);
   const S ri = s.r[i], rj = s.r[j];
   const S fi = ri / (ri + rj);
   arm_i = fi * d;

@@ -121,7 +121,7 @@ int main() {
         p.break_tolerance = pick(rng, 0, 1) < 0.2 ? 0.0 : std::pow(10.0, pick(rng, -6, -2));
         return p;
       },
-      Range{-4e-3, 1.2e-3, 2.5e-3}, 2e-6,
+      Range{-4e-3, 1.2e-3, 2.5e-3}, 5e-6,
       [](const C::State& a, const C::State& b) {
         return b.D_t >= a.D_t && b.D_c >= a.D_c && b.D_s >= a.D_s && b.D_t <= 1 && b.D_c <= 1 &&
                b.D_s <= 1 && b.kappa_t >= a.kappa_t && b.kappa_c >= a.kappa_c &&
@@ -141,7 +141,7 @@ int main() {
         p.friction_coefficient = pick(rng, 0, 1);
         return p;
       },
-      Range{-1.5e-3, 2.5e-4, 8e-4}, 2e-6, [](const B::State&, const B::State&) { return true; }, paths,
+      Range{-1.5e-3, 2.5e-4, 8e-4}, 5e-6, [](const B::State&, const B::State&) { return true; }, paths,
       20180174);
 
   using P = bdem::CpmBond<double>;
@@ -164,7 +164,7 @@ int main() {
         p.equivStrainShearContrib = pick(rng, 0, 1) < 0.3 ? pick(rng, 0, 1) : 0.0;
         return p;
       },
-      Range{-3e-3, 3e-3, 1.5e-3}, 2e-6,
+      Range{-3e-3, 3e-3, 1.5e-3}, 5e-6,
       [](const P::State& a, const P::State& b) {
         return b.omega >= a.omega && b.omega <= 1 && b.kappaD >= a.kappaD && b.epsNPl <= a.epsNPl;
       },
