@@ -1,0 +1,312 @@
+// make_packing: generates a concrete sample (MODEL.md 5), bonds it by Eq. 1
+// and writes it in the plain-text packing format (io/packing_text.hpp).
+//
+//   make_packing --out sample.txt            the default sample (the one the
+//                                            default cyclic example uses)
+//   make_packing --preset paper --out paper.txt
+//   make_packing --domain cylinder --diameter 50e-3 --height 100e-3
+//                --aggregate-fraction 0.4 --seed 1 --out sample.txt   (one line)
+//   make_packing --params mix.txt --out sample.txt
+//
+// Lengths in m (SI), as in the file. A parameter file holds the same
+// options, one per line without the leading "--" ("diameter 50e-3"), '#'
+// starting a comment; options after --params override it. Prints counts
+// per phase, the aggregate volume fraction, the solid fraction, the sieve
+// curve achieved against the target, the bonds per phase pair (MM, ITZ),
+// the mean coordination per phase and the time taken.
+#include <bdem/io/packing_text.hpp>
+#include <bdem/packing/bonding.hpp>
+#include <bdem/packing/generator.hpp>
+#include <bdem/packing/statistics.hpp>
+#include <bdem/search/cell_grid.hpp>
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace {
+
+struct Options {
+  bdem::PackingSettings<double> settings = bdem::default_packing_settings<double>();
+  std::string out;
+  std::string preset = "default";
+  std::string domain_kind;  // empty: the preset's
+  double diameter = 0, height = 0, lx = 0, ly = 0, lz = 0;
+  double aggregate_min = 0, aggregate_max = 0, fuller_exponent = 0.5;
+  int sieve_intervals = 4;
+  bool fuller_changed = false;
+  std::string grading_file;
+  double gamma = 0.3, lambda_b = 1.0;  // Eq. 1; the concrete model's default (concrete.hpp)
+  bool bond = true;
+};
+
+void usage() {
+  std::printf(
+      "usage: make_packing --out FILE [options]\n"
+      "  Generates a packing of aggregate and mortar spheres (MODEL.md 5), bonds it by Eq. 1,\n"
+      "  writes x y z r phase per line with a '#' header, and prints its statistics.\n"
+      "  With --out only: the default sample (40 x 80 mm cylinder, ~3,300 particles).\n"
+      "options (lengths in m):\n"
+      "  --out FILE                 packing file to write (required)\n"
+      "  --params FILE              options from a file, one 'name value' per line\n"
+      "  --preset default|paper     default: 40 x 80 mm; paper: 100 x 200 mm, 4.75-10 mm aggregates,\n"
+      "                             mortar radius 0.6-1.2 mm (~106,000 particles)\n"
+      "  --domain cylinder|prism    sample shape\n"
+      "  --diameter D --height H    cylinder (axis z, base at z = 0)\n"
+      "  --lx A --ly B --lz C       prism [0,A] x [0,B] x [0,C]\n"
+      "  --aggregate-min D --aggregate-max D   aggregate diameters of the Fuller curve\n"
+      "  --fuller-exponent N        exponent of the Fuller/Talbot curve (0.5)\n"
+      "  --sieve-intervals K        sieves of the Fuller table (4 intervals)\n"
+      "  --grading FILE             grading table instead: 'size passing' per line (m, 0..1)\n"
+      "  --aggregate-fraction F     aggregate volume / sample volume\n"
+      "  --mortar-rmin R --mortar-rmax R       mortar radii\n"
+      "  --solid-fraction F         target solid fraction (all particles)\n"
+      "  --seed N                   random seed\n"
+      "  --gamma G                  Eq. 1 interaction range for the bond statistics (0.3)\n"
+      "  --lambda-b L               bond radius / smaller radius (1)\n"
+      "  --no-bonds                 skip bonding (statistics without bonds)\n"
+      "  --placement-fraction F --growth-rate G --growth-overlap O --relaxation-step B\n"
+      "  --relaxation-momentum M --verlet-skin K --max-iterations N   densification knobs\n");
+}
+
+double to_number(const std::string& option, const std::string& text) {
+  double v;
+  if (!bdem::parse_number(text, v))
+    throw bdem::Error("option --" + option + " = '" + text + "': expected a number");
+  return v;
+}
+
+std::uint64_t to_count(const std::string& option, const std::string& text) {
+  std::uint64_t v = 0;
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (res.ec != std::errc() || res.ptr != text.data() + text.size())
+    throw bdem::Error("option --" + option + " = '" + text + "': expected a non-negative integer");
+  return v;
+}
+
+bdem::GradingCurve<double> read_grading(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw bdem::Error(path + ": cannot open the grading table");
+  bdem::GradingCurve<double> c;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream ls(line);
+    std::string a, b, extra;
+    if (!(ls >> a)) continue;
+    double size, passing;
+    if (!(ls >> b) || (ls >> extra) || !bdem::parse_number(a, size) || !bdem::parse_number(b, passing))
+      throw bdem::Error(path + ":" + std::to_string(number) +
+                        ": expected 'size passing' (two numbers: sieve in m, passing fraction 0..1)");
+    c.sieve.push_back(size);
+    c.passing.push_back(passing);
+  }
+  c.validate(path);
+  return c;
+}
+
+void apply(Options& o, const std::string& name, const std::vector<std::string>& values);
+
+void read_params(Options& o, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw bdem::Error(path + ": cannot open the parameter file");
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream ls(line);
+    std::string name, v;
+    if (!(ls >> name)) continue;
+    std::vector<std::string> values;
+    while (ls >> v) values.push_back(v);
+    try {
+      apply(o, name, values);
+    } catch (const bdem::Error& e) {
+      throw bdem::Error(path + ":" + std::to_string(number) + ": " + e.what());
+    }
+  }
+}
+
+void apply(Options& o, const std::string& name, const std::vector<std::string>& values) {
+  auto one = [&]() -> const std::string& {
+    if (values.size() != 1)
+      throw bdem::Error("option --" + name + ": expected one value, found " +
+                        std::to_string(values.size()));
+    return values[0];
+  };
+  auto num = [&]() { return to_number(name, one()); };
+  auto& s = o.settings;
+  auto& d = s.densify;
+  if (name == "out") o.out = one();
+  else if (name == "params") read_params(o, one());
+  else if (name == "preset") {
+    o.preset = one();
+    if (o.preset == "default") s = bdem::default_packing_settings<double>();
+    else if (o.preset == "paper") s = bdem::paper_packing_settings<double>();
+    else throw bdem::Error("option --preset = '" + o.preset + "': expected default or paper");
+  } else if (name == "domain") {
+    o.domain_kind = one();
+    if (o.domain_kind != "cylinder" && o.domain_kind != "prism")
+      throw bdem::Error("option --domain = '" + o.domain_kind + "': expected cylinder or prism");
+  } else if (name == "diameter") o.diameter = num();
+  else if (name == "height") o.height = num();
+  else if (name == "lx") o.lx = num();
+  else if (name == "ly") o.ly = num();
+  else if (name == "lz") o.lz = num();
+  else if (name == "aggregate-min") { o.aggregate_min = num(); o.fuller_changed = true; }
+  else if (name == "aggregate-max") { o.aggregate_max = num(); o.fuller_changed = true; }
+  else if (name == "fuller-exponent") { o.fuller_exponent = num(); o.fuller_changed = true; }
+  else if (name == "sieve-intervals") { o.sieve_intervals = int(to_count(name, one())); o.fuller_changed = true; }
+  else if (name == "grading") o.grading_file = one();
+  else if (name == "aggregate-fraction") s.aggregate_fraction = num();
+  else if (name == "mortar-rmin") s.mortar.r_min = num();
+  else if (name == "mortar-rmax") s.mortar.r_max = num();
+  else if (name == "solid-fraction") s.solid_fraction = num();
+  else if (name == "seed") s.seed = to_count(name, one());
+  else if (name == "gamma") o.gamma = num();
+  else if (name == "lambda-b") o.lambda_b = num();
+  else if (name == "no-bonds") {
+    if (!values.empty()) throw bdem::Error("option --no-bonds takes no value");
+    o.bond = false;
+  } else if (name == "placement-fraction") d.placement_fraction = num();
+  else if (name == "growth-rate") d.growth_rate = num();
+  else if (name == "growth-overlap") d.growth_overlap = num();
+  else if (name == "relaxation-step") d.step = num();
+  else if (name == "relaxation-momentum") d.momentum = num();
+  else if (name == "verlet-skin") d.skin = num();
+  else if (name == "max-iterations") d.max_iterations = std::size_t(to_count(name, one()));
+  else throw bdem::Error("unknown option '--" + name + "' (see --help)");
+}
+
+// Takes the domain and grading options into the settings.
+void finish(Options& o) {
+  auto& s = o.settings;
+  const std::string kind = o.domain_kind.empty() ? s.domain.kind : o.domain_kind;
+  if (kind == "cylinder") {
+    const bool keep = s.domain.kind == "cylinder";
+    const double dia = o.diameter > 0 || !keep ? o.diameter : s.domain.get("diameter");
+    const double h = o.height > 0 || !keep ? o.height : s.domain.get("height");
+    if (o.lx != 0 || o.ly != 0 || o.lz != 0)
+      throw bdem::Error("options --lx/--ly/--lz: given for a cylinder (use --diameter, --height)");
+    if (!(dia > 0) || !(h > 0))
+      throw bdem::Error("cylinder: --diameter and --height must both be given and > 0");
+    s.domain = bdem::DomainSpec<double>::cylinder(dia, h);
+  } else {
+    const bool keep = s.domain.kind == "prism";
+    const double a = o.lx > 0 || !keep ? o.lx : s.domain.get("length_x");
+    const double b = o.ly > 0 || !keep ? o.ly : s.domain.get("length_y");
+    const double c = o.lz > 0 || !keep ? o.lz : s.domain.get("length_z");
+    if (o.diameter != 0 || o.height != 0)
+      throw bdem::Error("options --diameter/--height: given for a prism (use --lx, --ly, --lz)");
+    if (!(a > 0) || !(b > 0) || !(c > 0))
+      throw bdem::Error("prism: --lx, --ly and --lz must all be given and > 0");
+    s.domain = bdem::DomainSpec<double>::prism(a, b, c);
+  }
+  if (!o.grading_file.empty()) {
+    if (o.fuller_changed)
+      throw bdem::Error("option --grading: given together with Fuller curve options");
+    s.grading = read_grading(o.grading_file);
+  } else if (o.fuller_changed) {
+    const double dmin = o.aggregate_min > 0 ? o.aggregate_min : s.grading.min_size();
+    const double dmax = o.aggregate_max > 0 ? o.aggregate_max : s.grading.max_size();
+    if (o.aggregate_min < 0 || o.aggregate_max < 0)
+      throw bdem::Error("options --aggregate-min/--aggregate-max: diameters must be > 0");
+    s.grading = bdem::GradingCurve<double>::fuller(dmin, dmax, o.fuller_exponent, o.sieve_intervals);
+  }
+}
+
+int run(int argc, char** argv) {
+  Options o;
+  for (int k = 1; k < argc; ++k) {
+    std::string a = argv[k];
+    if (a == "--help" || a == "-h") {
+      usage();
+      return 0;
+    }
+    if (a.rfind("--", 0) != 0) throw bdem::Error("argument '" + a + "': expected an option (see --help)");
+    const std::string name = a.substr(2);
+    std::vector<std::string> values;
+    const int wanted = name == "no-bonds" ? 0 : 1;
+    for (int v = 0; v < wanted; ++v) {
+      if (k + 1 >= argc) throw bdem::Error("option " + a + ": expected a value after it");
+      values.push_back(argv[++k]);
+    }
+    apply(o, name, values);
+  }
+  if (o.out.empty()) {
+    usage();
+    throw bdem::Error("option --out: required (the packing file to write)");
+  }
+  finish(o);
+
+  int threads = 1;
+#if defined(_OPENMP)
+  threads = omp_get_max_threads();
+#endif
+  const auto t0 = std::chrono::steady_clock::now();
+  bdem::PackingReport<double> report;
+  const auto packing = bdem::generate_packing(o.settings, &report);
+  const auto t1 = std::chrono::steady_clock::now();
+  bdem::write_packing_text(o.out, packing);
+  const auto t2 = std::chrono::steady_clock::now();
+
+  auto stats = bdem::packing_statistics(packing, &o.settings.grading);
+  double bond_seconds = 0;
+  if (o.bond) {
+    const auto table = bdem::bonding_topology(packing.phase_names);
+    const auto particles = bdem::to_particle_store(packing, table, std::vector<double>{2400.0});
+    bdem::BondStore<double, bdem::BondTopology> bonds;
+    bdem::CellGridSearch<double> search;
+    const auto tb = std::chrono::steady_clock::now();
+    bdem::create_bonds(particles, table, bdem::BondingRule<double>{o.gamma, o.lambda_b}, search, bonds);
+    bond_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+    bdem::add_bond_statistics(stats, packing, bonds, table);
+  }
+
+  std::printf("make_packing: %s preset, domain %s", o.preset.c_str(), packing.domain.kind.c_str());
+  for (const auto& [k, v] : packing.domain.parameters) std::printf(" %s %.6g mm", k.c_str(), v * 1e3);
+  std::printf(", seed %llu\n", (unsigned long long)packing.seed);
+  std::printf("target: aggregate volume fraction %.4f, solid fraction %.4f, aggregates %.4g-%.4g mm "
+              "(%zu sieves), mortar radius %.4g-%.4g mm\n",
+              o.settings.aggregate_fraction, o.settings.solid_fraction,
+              o.settings.grading.min_size() * 1e3, o.settings.grading.max_size() * 1e3,
+              o.settings.grading.size(), o.settings.mortar.r_min * 1e3, o.settings.mortar.r_max * 1e3);
+  bdem::print_packing_statistics(std::cout, stats);
+  if (o.bond)
+    std::printf("bonding: Eq. 1 with gamma %.3g, lambda_b %.3g (MM: mortar-mortar, ITZ: "
+                "aggregate-mortar; aggregate-aggregate never bonded)\n",
+                o.gamma, o.lambda_b);
+  const double gen = std::chrono::duration<double>(t1 - t0).count();
+  std::printf("densification: placement at %.3f of the final radii (%zu attempts), %zu relaxation "
+              "iterations, %zu neighbour-list builds\n",
+              report.placement_scale, report.placement_attempts, report.iterations, report.list_builds);
+  std::printf("time: generation %.3f s, writing %.3f s, bonding %.3f s (%d thread(s))\n", gen,
+              std::chrono::duration<double>(t2 - t1).count(), bond_seconds, threads);
+  std::printf("wrote %s (%zu particles)\n", o.out.c_str(), packing.size());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "make_packing: error: %s\n", e.what());
+    return 1;
+  }
+}

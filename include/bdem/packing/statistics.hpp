@@ -1,0 +1,246 @@
+#pragma once
+// Statistics of a packing (shared by make_packing and the tests): counts
+// and volume fractions per phase, solid fraction, the aggregate grading
+// achieved against its target at every sieve, the largest overlap and the
+// largest protrusion out of the domain, and, once bonded (Eq. 1), bonds
+// per phase pair and the mean bond coordination per phase.
+#include <bdem/core/bonds.hpp>
+#include <bdem/core/error.hpp>
+#include <bdem/core/phase_table.hpp>
+#include <bdem/packing/domain.hpp>
+#include <bdem/packing/grading.hpp>
+#include <bdem/packing/packing.hpp>
+#include <bdem/packing/sphere_grid.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace bdem {
+
+template <class S = double>
+struct PhaseStatistics {
+  std::string name;
+  std::size_t count = 0;
+  S volume_fraction = S(0);  // phase volume / domain volume
+  S r_min = S(0), r_max = S(0), r_mean = S(0);
+  S bond_coordination = S(0);     // mean number of bonds per particle (after bonding)
+  S contact_coordination = S(0);  // mean number of touching neighbours (gap < contact_gap)
+};
+
+template <class S = double>
+struct SieveRow {
+  S size = S(0);      // sieve opening, m
+  S target = S(0);    // passing fraction of the grading curve
+  S achieved = S(0);  // passing fraction of the aggregates
+};
+
+template <class S = double>
+struct BondCount {
+  std::string pair;  // phase-pair name, e.g. "mortar-mortar"
+  std::size_t count = 0;
+};
+
+template <class S = double>
+struct PackingStatistics {
+  std::size_t particles = 0;
+  S domain_volume = S(0);
+  S solid_fraction = S(0);
+  std::vector<PhaseStatistics<S>> phases;
+  std::optional<PhaseId> aggregate;  // the graded phase, if any
+  S aggregate_fraction = S(0);
+  std::vector<SieveRow<S>> sieve;
+  S max_grading_error = S(0);        // max |achieved - target| over the sieves
+  S max_overlap = S(0);              // max (r_i + r_j - d) / min(r_i, r_j); <= 0: no overlap
+  S max_protrusion = S(0);           // max (r - clearance) / r; <= 0: all inside
+  S contact_gap = S(0);              // gap / smaller radius counted as contact
+  std::vector<BondCount<S>> bonds;   // after add_bond_statistics
+  std::size_t bond_total = 0;
+};
+
+// Geometry statistics. `grading`: the target curve of the phase named
+// `graded_phase` (default: the curve in the packing's header, if any).
+template <class S>
+PackingStatistics<S> packing_statistics(const Packing<S>& packing,
+                                        const GradingCurve<S>* grading = nullptr,
+                                        const std::string& graded_phase = "aggregate",
+                                        S contact_gap = S(1e-3)) {
+  const auto domain = make_domain(packing.domain);
+  PackingStatistics<S> st;
+  st.particles = packing.size();
+  st.domain_volume = domain->volume();
+  st.contact_gap = contact_gap;
+  st.phases.resize(packing.phase_names.size());
+  for (std::size_t k = 0; k < st.phases.size(); ++k) {
+    st.phases[k].name = packing.phase_names[k];
+    st.phases[k].r_min = std::numeric_limits<S>::max();
+  }
+  std::vector<S> graded_diameters;
+  if (packing.has_phase(graded_phase)) st.aggregate = packing.phase_id(graded_phase);
+  S solid = S(0);
+  st.max_protrusion = -std::numeric_limits<S>::max();
+  for (std::size_t p = 0; p < packing.size(); ++p) {
+    auto& ph = st.phases.at(packing.phase[p]);
+    const S r = packing.radius[p];
+    ++ph.count;
+    ph.volume_fraction += sphere_volume(r);
+    ph.r_min = std::min(ph.r_min, r);
+    ph.r_max = std::max(ph.r_max, r);
+    ph.r_mean += r;
+    solid += sphere_volume(r);
+    if (st.aggregate && packing.phase[p] == *st.aggregate) graded_diameters.push_back(2 * r);
+    st.max_protrusion =
+        std::max(st.max_protrusion, (r - domain->clearance(packing.position[p])) / r);
+  }
+  if (packing.size() == 0) st.max_protrusion = S(0);
+  for (auto& ph : st.phases) {
+    ph.volume_fraction /= st.domain_volume;
+    if (ph.count) ph.r_mean /= S(ph.count);
+    else ph.r_min = S(0);
+  }
+  st.solid_fraction = solid / st.domain_volume;
+  if (st.aggregate) st.aggregate_fraction = st.phases[*st.aggregate].volume_fraction;
+
+  // Target grading: given, or the one recorded by the generator.
+  std::optional<GradingCurve<S>> curve;
+  if (grading) {
+    curve = *grading;
+  } else if (packing.setting("grading_sieve") && packing.setting("grading_passing")) {
+    GradingCurve<S> c;
+    for (double v : detail::split_numbers(*packing.setting("grading_sieve"), "grading_sieve"))
+      c.sieve.push_back(S(v));
+    for (double v : detail::split_numbers(*packing.setting("grading_passing"), "grading_passing"))
+      c.passing.push_back(S(v));
+    c.validate("grading curve in the packing header");
+    curve = c;
+  }
+  if (curve && st.aggregate) {
+    const auto achieved = passing_fractions(*curve, graded_diameters);
+    for (std::size_t k = 0; k < curve->size(); ++k) {
+      st.sieve.push_back({curve->sieve[k], curve->passing[k], achieved[k]});
+      st.max_grading_error =
+          std::max(st.max_grading_error, std::abs(achieved[k] - curve->passing[k]));
+    }
+  }
+
+  // Overlaps and touching neighbours.
+  if (packing.size() > 1) {
+    SphereGrid<S> grid;
+    S rmin = *std::min_element(packing.radius.begin(), packing.radius.end());
+    grid.build(std::span<const Vec3<S>>(packing.position), std::span<const S>(packing.radius), S(1),
+               contact_gap * rmin);
+    PairList pairs;
+    grid.half_pairs(pairs);
+    st.max_overlap = -std::numeric_limits<S>::max();
+    std::vector<std::size_t> touching(packing.size(), 0);
+    for (std::size_t i = 0; i < pairs.rows(); ++i)
+      for (Index k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k) {
+        const Index j = pairs.neighbours[k];
+        const S ri = packing.radius[i], rj = packing.radius[j];
+        const S small = std::min(ri, rj);
+        const S overlap = ri + rj - (packing.position[j] - packing.position[i]).norm();
+        st.max_overlap = std::max(st.max_overlap, overlap / small);
+        if (overlap > -contact_gap * small) {
+          ++touching[i];
+          ++touching[j];
+        }
+      }
+    if (pairs.size() == 0) st.max_overlap = -contact_gap;  // no pair even within the gap
+    for (std::size_t p = 0; p < packing.size(); ++p)
+      st.phases[packing.phase[p]].contact_coordination += S(touching[p]);
+    for (auto& ph : st.phases)
+      if (ph.count) ph.contact_coordination /= S(ph.count);
+  }
+  return st;
+}
+
+// Bonds per phase pair and mean bond coordination per phase. `table` is
+// the table the bonds were made with (its pair indices are in the store);
+// its phases are matched to the packing's by name.
+template <class S, class State, class B, class C>
+void add_bond_statistics(PackingStatistics<S>& st, const Packing<S>& packing,
+                         const BondStore<S, State>& bonds, const PhaseTable<B, C>& table) {
+  for (const auto& name : packing.phase_names) table.phase(name);  // unknown name: throws
+  st.bonds.assign(table.pair_count(), {});
+  for (std::size_t k = 0; k < table.pair_count(); ++k) st.bonds[k].pair = table.pair_name(PairIndex(k));
+  std::vector<std::size_t> per_particle(packing.size(), 0);
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    ++st.bonds.at(bonds.pair[b]).count;
+    ++per_particle.at(bonds.i[b]);
+    ++per_particle.at(bonds.j[b]);
+  }
+  st.bond_total = bonds.size();
+  for (auto& ph : st.phases) ph.bond_coordination = S(0);
+  for (std::size_t p = 0; p < packing.size(); ++p)
+    st.phases[packing.phase[p]].bond_coordination += S(per_particle[p]);
+  for (auto& ph : st.phases)
+    if (ph.count) ph.bond_coordination /= S(ph.count);
+}
+
+// Field name of a bonded phase pair: MM and ITZ for the concrete phases.
+inline std::string bond_pair_label(const std::string& pair) {
+  if (pair == "mortar-mortar") return "MM (mortar-mortar)";
+  if (pair == "aggregate-mortar" || pair == "mortar-aggregate") return "ITZ (aggregate-mortar)";
+  return pair;
+}
+
+// Human-readable report (mm for lengths).
+template <class S>
+void print_packing_statistics(std::ostream& out, const PackingStatistics<S>& st) {
+  char line[256];
+  std::snprintf(line, sizeof line, "particles: %zu   domain volume: %.6g mm^3\n", st.particles,
+                double(st.domain_volume) * 1e9);
+  out << line;
+  for (const auto& ph : st.phases) {
+    std::snprintf(line, sizeof line,
+                  "  phase %-10s count %8zu  volume fraction %.4f  radius %.3f-%.3f mm (mean %.3f)\n",
+                  ph.name.c_str(), ph.count, double(ph.volume_fraction), double(ph.r_min) * 1e3,
+                  double(ph.r_max) * 1e3, double(ph.r_mean) * 1e3);
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "solid fraction: %.4f   aggregate volume fraction: %.4f\n",
+                double(st.solid_fraction), double(st.aggregate_fraction));
+  out << line;
+  if (!st.sieve.empty()) {
+    out << "aggregate grading (passing by volume):\n    sieve mm   target  achieved   error\n";
+    for (const auto& row : st.sieve) {
+      std::snprintf(line, sizeof line, "  %9.3f   %6.4f   %6.4f  %+7.4f\n", double(row.size) * 1e3,
+                    double(row.target), double(row.achieved), double(row.achieved - row.target));
+      out << line;
+    }
+    std::snprintf(line, sizeof line, "  max |error|: %.4f (%.2f percentage points)\n",
+                  double(st.max_grading_error), 100 * double(st.max_grading_error));
+    out << line;
+  }
+  std::snprintf(line, sizeof line,
+                "max overlap / smaller radius: %.3g (<= 0: none)   max protrusion / radius: %.3g "
+                "(<= 0: all inside)\n",
+                double(st.max_overlap), double(st.max_protrusion));
+  out << line;
+  for (const auto& ph : st.phases) {
+    std::snprintf(line, sizeof line,
+                  "  coordination %-10s touching (gap < %.0e r): %.3f", ph.name.c_str(),
+                  double(st.contact_gap), double(ph.contact_coordination));
+    out << line;
+    if (!st.bonds.empty()) {
+      std::snprintf(line, sizeof line, "   bonds per particle: %.3f", double(ph.bond_coordination));
+      out << line;
+    }
+    out << "\n";
+  }
+  if (!st.bonds.empty()) {
+    std::snprintf(line, sizeof line, "bonds: %zu\n", st.bond_total);
+    out << line;
+    for (const auto& b : st.bonds) {
+      if (b.count == 0) continue;
+      std::snprintf(line, sizeof line, "  %-24s %9zu\n", bond_pair_label(b.pair).c_str(), b.count);
+      out << line;
+    }
+  }
+}
+
+}  // namespace bdem
