@@ -6,12 +6,14 @@
 // summary.json, VTK frames with a .pvd series, stress_strain.png).
 #include "json_config.hpp"
 
+#include <bdem/calibrate/targets.hpp>
 #include <bdem/concrete.hpp>
 #include <bdem/io/csv.hpp>
 #include <bdem/io/packing_text.hpp>
 #include <bdem/io/vtk.hpp>
 #include <bdem/packing/generator.hpp>
 #include <bdem/rig/compression_rig.hpp>
+#include <bdem/rig/compression_test.hpp>
 #include <bdem/rig/crack_history.hpp>
 #include <bdem/rig/cycles.hpp>
 #include <bdem/rig/curve.hpp>
@@ -22,6 +24,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -43,6 +47,7 @@ struct RunConfig {
   std::string packing_file;            // empty: generate
   std::string packing_preset = "default";
   std::uint64_t packing_seed = 1;
+  double packing_diameter = 0, packing_height = 0;  // > 0: override the preset's cylinder
   bdem::ConcreteParameters model;
   double damping = 0.3, mass_scaling = 1, strain_rate = 0.1, time_step_safety = 0.3;
   long output_every = 100;
@@ -98,6 +103,10 @@ inline void read_config(const std::string& path, RunConfig& c) {
     if (c.packing_preset != "default" && c.packing_preset != "paper")
       s.fail("preset", "\"default\" or \"paper\"");
     c.packing_seed = std::uint64_t(s.integer("seed", long(c.packing_seed)));
+    c.packing_diameter = s.number("diameter", c.packing_diameter);
+    c.packing_height = s.number("height", c.packing_height);
+    if ((c.packing_diameter > 0) != (c.packing_height > 0))
+      s.fail("diameter", "both diameter and height (> 0) to override the preset's cylinder");
   }
   {
     auto s = root.section("model");
@@ -139,6 +148,44 @@ inline void read_config(const std::string& path, RunConfig& c) {
     }
   }
   c.model.validate();
+}
+
+inline Json bond_json(const BondParams& p) {
+  return Json{{"E_b", p.E_b}, {"alpha", p.alpha}, {"sigma_t", p.sigma_t},
+              {"tension_softening", p.tension_softening}, {"sigma_c", p.sigma_c},
+              {"compression_softening", p.compression_softening}, {"rho_c", p.rho_c},
+              {"cohesion", p.cohesion}, {"mu_b", p.mu_b}, {"shear_softening", p.shear_softening},
+              {"mu_r", p.mu_r}, {"w_c", p.w_c}, {"beta_p", p.beta_p},
+              {"softening", bdem::to_string(p.softening)}, {"break_tolerance", p.break_tolerance}};
+}
+inline Json contact_json(const bdem::LinearContact<double>::Params& p) {
+  return Json{{"young", p.young}, {"stiffness_ratio", p.stiffness_ratio}, {"friction", p.friction}};
+}
+
+// A parameter file that read_config reads back to `c` (protocol: cyclic
+// with the given multiples, or monotonic to final_strain).
+inline Json config_json(const RunConfig& c, bool cyclic, const std::vector<double>& multiples,
+                        double sigma_min, double final_strain) {
+  Json j;
+  j["packing"] = Json{{"preset", c.packing_preset}, {"seed", c.packing_seed}};
+  if (!c.packing_file.empty()) j["packing"]["file"] = c.packing_file;
+  if (c.packing_diameter > 0) {
+    j["packing"]["diameter"] = c.packing_diameter;
+    j["packing"]["height"] = c.packing_height;
+  }
+  j["model"] = Json{{"mortar", bond_json(c.model.mortar)}, {"itz", bond_json(c.model.itz)},
+                    {"contact", contact_json(c.model.contact)}, {"platen", contact_json(c.model.platen)},
+                    {"gamma", c.model.bonding.gamma}, {"lambda_b", c.model.bonding.lambda_b},
+                    {"aggregate_density", c.model.aggregate_density},
+                    {"mortar_density", c.model.mortar_density}};
+  j["run"] = Json{{"damping", c.damping}, {"mass_scaling", c.mass_scaling},
+                  {"strain_rate", c.strain_rate}, {"time_step_safety", c.time_step_safety},
+                  {"output_every", c.output_every}, {"vtk", c.vtk}};
+  if (cyclic)
+    j["protocol"] = Json{{"type", "cyclic"}, {"eps_c", c.eps_c}, {"multiples", multiples}, {"sigma_min", sigma_min}};
+  else
+    j["protocol"] = Json{{"type", "monotonic"}, {"eps_c", c.eps_c}, {"final_strain", final_strain}};
+  return j;
 }
 
 struct Options {
@@ -203,37 +250,6 @@ inline double protocol_progress(const bdem::Protocol& p, std::size_t segment, do
   return (double(segment) + std::clamp(f, 0.0, 1.0)) / double(p.segments.size());
 }
 
-// E and nu by least squares over the first loading between 10 % and 40 %
-// of the peak stress; f_c and eps_c at the peak of the envelope.
-struct MonotonicProperties {
-  double E = NAN, nu = NAN, f_c = NAN, eps_c = NAN;
-};
-inline MonotonicProperties monotonic_properties(const std::vector<bdem::CurveRow>& rows) {
-  MonotonicProperties m;
-  double peak = -1;
-  for (const auto& r : rows)
-    if (r.stress > peak) {
-      peak = r.stress;
-      m.f_c = r.stress;
-      m.eps_c = r.strain;
-    }
-  double sx = 0, sy = 0, sxx = 0, sxy = 0, sl = 0, sxl = 0;
-  int n = 0;
-  for (const auto& r : rows) {
-    if (r.segment != 0) break;
-    if (r.stress < 0.1 * peak || r.stress > 0.4 * peak) continue;
-    sx += r.strain; sy += r.stress; sxx += r.strain * r.strain; sxy += r.strain * r.stress;
-    sl += r.lateral_strain; sxl += r.strain * r.lateral_strain;
-    ++n;
-  }
-  if (n >= 3) {
-    const double d = n * sxx - sx * sx;
-    m.E = (n * sxy - sx * sy) / d;
-    m.nu = (n * sxl - sx * sl) / d;
-  }
-  return m;
-}
-
 inline void write_gnuplot(const fs::path& out, bool cyclic) {
   const fs::path script = out / "stress_strain.gp";
   std::ofstream g(script);
@@ -257,6 +273,81 @@ inline void write_gnuplot(const fs::path& out, bool cyclic) {
   }
 }
 
+// The packing a run uses: read from a file, or generated from the preset.
+inline bdem::Packing<double> load_packing(const RunConfig& cfg, bool verbose) {
+  if (!cfg.packing_file.empty()) {
+    auto packing = bdem::read_packing_text<double>(cfg.packing_file);
+    if (verbose) std::printf("packing: %s (%zu particles)\n", cfg.packing_file.c_str(), packing.size());
+    return packing;
+  }
+  auto settings = cfg.packing_preset == "paper" ? bdem::paper_packing_settings<double>()
+                                                : bdem::default_packing_settings<double>();
+  settings.seed = cfg.packing_seed;
+  if (cfg.packing_diameter > 0)
+    settings.domain = bdem::DomainSpec<double>::cylinder(cfg.packing_diameter, cfg.packing_height);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto packing = bdem::generate_packing(settings);
+  if (verbose)
+    std::printf("packing: generated the %s sample (seed %llu): %zu particles in %.1f s\n",
+                cfg.packing_preset.c_str(), (unsigned long long)cfg.packing_seed, packing.size(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return packing;
+}
+
+inline bdem::CompressionTestSettings test_settings(const RunConfig& c) {
+  bdem::CompressionTestSettings t;
+  t.damping = c.damping;
+  t.mass_scaling = c.mass_scaling;
+  t.strain_rate = c.strain_rate;
+  t.time_step_safety = c.time_step_safety;
+  t.output_every = std::uint64_t(c.output_every);
+  return t;
+}
+
+inline bdem::ConcreteCompressionTest make_test(const RunConfig& cfg, const bdem::Packing<double>& packing,
+                                               const bdem::ConcreteParameters& model) {
+  return bdem::make_concrete_test(packing, model, cfg.protocol, test_settings(cfg));
+}
+
+// run_protocol with a progress line (ETA) every 2 s and Ctrl-C handling.
+inline std::vector<bdem::CurveRow> run_with_progress(bdem::ConcreteCompressionTest& t, const RunConfig& cfg,
+                                                     const std::function<void(const bdem::CurveRow&)>& on_record,
+                                                     const std::function<void()>& on_step) {
+  auto& sim = *t.sim;
+  auto& rig = *t.rig;
+  const auto start = std::chrono::steady_clock::now();
+  auto last_print = start;
+  double seg_strain = 0, seg_stress = 0, last_qs = 0;
+  std::size_t seg = 0;
+  auto record = [&](const bdem::CurveRow& row) {
+    last_qs = row.quasi_static;
+    if (on_record) on_record(row);
+  };
+  auto step = [&] {
+    if (rig.segment_changed()) {
+      seg = rig.segment();
+      seg_strain = rig.strain();
+      seg_stress = rig.stress();
+    }
+    if (on_step) on_step();
+    if ((sim.step_count() & 255) != 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_print < std::chrono::seconds(2)) return;
+    last_print = now;
+    const double f = protocol_progress(rig.protocol(), seg, rig.strain(), rig.stress(), seg_strain, seg_stress);
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const double eta = f > 1e-6 ? elapsed * (1 - f) / f : 0;
+    std::printf("\rstep %llu  segment %zu/%zu  strain %.3e  stress %6.2f MPa  broken %zu  "
+                "KE/E %.1e  %4.1f %%  ETA %.0f s   ",
+                (unsigned long long)sim.step_count(), seg + 1, rig.protocol().segments.size(),
+                rig.strain(), rig.stress() / 1e6, sim.bonds().broken.size(), last_qs, 100 * f, eta);
+    std::fflush(stdout);
+  };
+  auto rows = bdem::run_protocol(t, std::uint64_t(cfg.output_every), record, step, &stop_requested);
+  std::printf("\n");
+  return rows;
+}
+
 inline int run(int argc, char** argv, bool cyclic) {
   const auto wall_start = std::chrono::steady_clock::now();
   const Options opt = parse_options(argc, argv, cyclic);
@@ -274,47 +365,22 @@ inline int run(int argc, char** argv, bool cyclic) {
   const int threads = 1;
 #endif
   const fs::path out = opt.out;
-  fs::create_directories(out);
+  fs::create_directories(out / "vtk");
 
-  // Sample.
-  bdem::Packing<double> packing;
-  if (!cfg.packing_file.empty()) {
-    packing = bdem::read_packing_text<double>(cfg.packing_file);
-    std::printf("packing: %s (%zu particles)\n", cfg.packing_file.c_str(), packing.size());
-  } else {
-    auto settings = cfg.packing_preset == "paper" ? bdem::paper_packing_settings<double>()
-                                                  : bdem::default_packing_settings<double>();
-    settings.seed = cfg.packing_seed;
-    const auto t0 = std::chrono::steady_clock::now();
-    packing = bdem::generate_packing(settings);
-    std::printf("packing: generated the %s sample (seed %llu): %zu particles in %.1f s\n",
-                cfg.packing_preset.c_str(), (unsigned long long)cfg.packing_seed, packing.size(),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  bdem::SimulationSettings<double> ss;
-  ss.local_damping = cfg.damping;
-  ss.mass_scaling = cfg.mass_scaling;
-  ss.time_step_safety = cfg.time_step_safety;
-  bdem::ConcreteSimulation sim(bdem::concrete_particles(packing, cfg.model),
-                               bdem::make_concrete_table(cfg.model), ss);
-  const std::size_t bonds0 = sim.create_bonds(cfg.model.bonding);
-  bdem::RigSettings<double> rs;
-  rs.strain_rate = cfg.strain_rate;
-  if (packing.domain.kind == "cylinder") {
-    const double d = packing.domain.get("diameter");
-    rs.area = bdem::pi<double> * 0.25 * d * d;
-  }
-  bdem::CompressionRig<bdem::ConcreteSimulation> rig(sim, cfg.protocol, rs, cfg.model.platen);
+  const auto packing = load_packing(cfg, true);
+  auto test = make_test(cfg, packing, cfg.model);
+  auto& sim = *test.sim;
+  auto& rig = *test.rig;
   const double dt = sim.time_step();
   std::size_t per_phase[2] = {0, 0};
   for (auto ph : sim.particles().phase) ++per_phase[ph];
   const auto names = bdem::pair_names(sim.table());
-  std::size_t bonds_per_pair[3] = {0, 0, 0};
+  std::vector<std::size_t> bonds_per_pair(sim.table().pair_count(), 0);
   for (auto k : sim.bonds().pair) ++bonds_per_pair[k];
+  const std::size_t itz = bonds_per_pair[sim.table().pair(0, 1)], mm = bonds_per_pair[sim.table().pair(1, 1)];
   std::printf("sample: %zu aggregate + %zu mortar particles, %zu bonds (%zu ITZ, %zu MM), "
               "H0 %.4g m, A0 %.4g m^2\n",
-              per_phase[0], per_phase[1], bonds0, bonds_per_pair[sim.table().pair(0, 1)],
-              bonds_per_pair[sim.table().pair(1, 1)], rig.height0(), rig.area0());
+              per_phase[0], per_phase[1], test.bonds0, itz, mm, rig.height0(), rig.area0());
   std::printf("run: dt %.3g s (safety %.2g, mass scaling %.3g), strain rate %.3g /s, damping %.2g, "
               "%d thread(s), %zu protocol segments\n",
               dt, cfg.time_step_safety, cfg.mass_scaling, cfg.strain_rate, cfg.damping, threads,
@@ -332,12 +398,9 @@ inline int run(int argc, char** argv, bool cyclic) {
     events.comment(legend);
   }
   { std::ofstream(out / "protocol.txt") << cfg.protocol.to_text(); }
-  bdem::BrokenBondCounter counter(sim.table().pair_count());
   bdem::CrackHistory cracks;
-  std::vector<bdem::CurveRow> rows;
   bdem::PvdSeries series(out / "series.pvd");
   const auto initial_counts = bdem::bond_counts(sim.particles().size(), sim.bonds());
-  fs::create_directories(out / "vtk");
   int frame = 0;
   auto write_frame = [&](const std::string& label) {
     if (!cfg.vtk) return;
@@ -351,12 +414,10 @@ inline int run(int argc, char** argv, bool cyclic) {
                                  std::span<const std::string>(names));
     bdem::write_contacts_vtu(out / (stem + "_contacts.vtu"), sim.particles(), sim.contacts());
     series.add(sim.time(), stem + "_particles.vtu");
-    std::printf("\nframe %s at strain %.4g\n", stem.c_str(), rig.strain());
   };
   std::size_t events_written = 0;
-  auto record = [&] {
-    rows.push_back(bdem::sample_curve(sim, rig, counter));
-    curve.row(std::span<const double>(bdem::curve_values(rows.back())));
+  auto on_record = [&](const bdem::CurveRow& row) {
+    curve.row(std::span<const double>(bdem::curve_values(row)));
     cracks.update(sim.bonds(), sim.step_count(), rig.cycle(), rig.strain());
     for (; events_written < cracks.events().size(); ++events_written) {
       const auto& e = cracks.events()[events_written];
@@ -367,25 +428,11 @@ inline int run(int argc, char** argv, bool cyclic) {
                   bdem::CsvCell(e.strain)});
     }
   };
-
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  record();
-  write_frame("initial");
   // VTK frames on the envelope at these multiples of the nominal eps_c.
-  std::vector<double> frame_strains{0.5, 1.0, 1.5, 2.0, 3.0};
+  const std::vector<double> frame_strains{0.5, 1.0, 1.5, 2.0, 3.0};
   std::size_t next_frame = 0;
-  double envelope = 0, seg_strain = 0, seg_stress = 0;
-  std::size_t seg = 0;
-  auto last_print = std::chrono::steady_clock::now();
-  while (!rig.finished() && !stop_requested) {
-    sim.step();
-    if (rig.segment_changed()) {
-      seg = rig.segment();
-      seg_strain = rig.strain();
-      seg_stress = rig.stress();
-    }
-    if (sim.step_count() % std::uint64_t(cfg.output_every) == 0 || rig.segment_changed()) record();
+  double envelope = 0;
+  auto on_step = [&] {
     const double strain = rig.strain();
     envelope = std::max(envelope, strain);
     if (next_frame < frame_strains.size() && strain >= frame_strains[next_frame] * cfg.eps_c &&
@@ -395,22 +442,13 @@ inline int run(int argc, char** argv, bool cyclic) {
       write_frame(label);
       ++next_frame;
     }
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_print > std::chrono::seconds(2)) {
-      last_print = now;
-      const double f = protocol_progress(rig.protocol(), seg, strain, rig.stress(), seg_strain, seg_stress);
-      const double elapsed = std::chrono::duration<double>(now - wall_start).count();
-      const double eta = f > 1e-6 ? elapsed * (1 - f) / f : 0;
-      std::printf("\rstep %llu  segment %zu/%zu  strain %.3e  stress %6.2f MPa  broken %zu  "
-                  "KE/E %.1e  %4.1f %%  ETA %.0f s   ",
-                  (unsigned long long)sim.step_count(), seg + 1, rig.protocol().segments.size(),
-                  strain, rig.stress() / 1e6, sim.bonds().broken.size(), rows.back().quasi_static,
-                  100 * f, eta);
-      std::fflush(stdout);
-    }
-  }
+  };
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  write_frame("initial");
+  const auto rows = run_with_progress(test, cfg, on_record, on_step);
   const bool interrupted = !rig.finished();
-  record();
   write_frame(interrupted ? "interrupted" : "final");
   series.write();
   curve.close();
@@ -421,7 +459,7 @@ inline int run(int argc, char** argv, bool cyclic) {
     bdem::CsvWriter cw(out / "cycles.csv", bdem::cycle_columns());
     for (const auto& c : cycles) cw.row(std::span<const double>(bdem::cycle_values(c)));
   }
-  const auto props = monotonic_properties(rows);
+  const auto props = bdem::monotonic_response(rows);
   double worst_balance = 0, worst_qs = 0;
   for (const auto& r : rows) {
     if (r.external_work > 0.05 * rows.back().external_work)
@@ -436,9 +474,9 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["particles"] = sim.particles().size();
     s["aggregate_particles"] = per_phase[0];
     s["mortar_particles"] = per_phase[1];
-    s["bonds"] = bonds0;
-    s["bonds_ITZ"] = bonds_per_pair[sim.table().pair(0, 1)];
-    s["bonds_MM"] = bonds_per_pair[sim.table().pair(1, 1)];
+    s["bonds"] = test.bonds0;
+    s["bonds_ITZ"] = itz;
+    s["bonds_MM"] = mm;
     s["bonds_broken"] = sim.bonds().broken.size();
     s["steps"] = sim.step_count();
     s["dt"] = dt;
@@ -453,6 +491,8 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["nu"] = props.nu;
     s["f_c"] = props.f_c;
     s["eps_c"] = props.eps_c;
+    s["stress_at_1.5_eps_c"] = props.stress_1_5;
+    s["stress_at_2_eps_c"] = props.stress_2;
     s["cycles"] = cycles.size();
     s["energy_balance_error_max"] = worst_balance;
     s["quasi_static_indicator_max"] = worst_qs;
@@ -461,7 +501,7 @@ inline int run(int argc, char** argv, bool cyclic) {
     std::ofstream(out / "summary.json") << s.dump(2) << '\n';
   }
   write_gnuplot(out, cyclic);
-  std::printf("\n%s: %llu steps in %.1f s (%.3g particle-steps/s); E %.2f GPa, nu %.3f, f_c %.2f MPa, "
+  std::printf("%s: %llu steps in %.1f s (%.3g particle-steps/s); E %.2f GPa, nu %.3f, f_c %.2f MPa, "
               "eps_c %.3e; %zu cycles; energy balance error <= %.2g %%; outputs in %s\n",
               interrupted ? "interrupted" : "done", (unsigned long long)sim.step_count(), wall,
               double(sim.step_count()) * double(sim.particles().size()) / wall, props.E / 1e9,

@@ -7,7 +7,11 @@ foreach(src IN LISTS BDEM_TEST_SOURCES)
   target_link_libraries(${name} PRIVATE bdem::bdem bdem_dev_flags)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # Tests that run whole compression tests: skipped in the sanitizer run.
+  if(name MATCHES "calibration|cyclic_prediction|rate_independence")
+    set_tests_properties(${name} PROPERTIES LABELS long)
+  endif()
 endforeach()
 
 # Every public header compiles on its own: one object target and one CTest

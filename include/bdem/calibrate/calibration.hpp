@@ -1,0 +1,137 @@
+#pragma once
+// Calibration on monotonic compression only (MODEL.md 6): few full runs,
+// thanks to the exact scalings of calibrate/scaling.hpp.
+//   1. Run the start parameters; measure E, f_c, eps_c, the branch.
+//   2. Stress scaling k = E_target / E and strain scaling s = eps_c_target /
+//      eps_c put E and eps_c on target at once. What scaling cannot change
+//      is the shape ratio f_c / (E eps_c); the softening ductility q
+//      (every softening scale x q) is fitted to it by a secant iteration on
+//      log q, each trial followed by the scalings.
+//   3. Stop when E, f_c and eps_c are within their tolerances (and report
+//      the descending branch at 1.5 and 2 eps_c against the target curve),
+//      or after max_runs.
+// The run itself is a callback (a monotonic compression of the sample),
+// so the same loop calibrates any packing and any rig settings.
+#include <bdem/calibrate/scaling.hpp>
+#include <bdem/calibrate/targets.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+namespace bdem {
+
+struct CalibrationSettings {
+  MonotonicTargets targets;
+  double tolerance = 0.05;          // on E, f_c, eps_c (relative)
+  double branch_tolerance = 0.10;   // on the stress at 1.5 and 2 eps_c (relative to f_c... of the target curve)
+  int max_runs = 6;
+  double q_min = 0.05, q_max = 50;  // bounds of the ductility factor
+
+  void validate() const {
+    targets.validate();
+    require_positive(tolerance, "calibration tolerance");
+    require_positive(branch_tolerance, "calibration branch_tolerance");
+    require(max_runs >= 1, "calibration max_runs", max_runs, "must be >= 1");
+    require(q_min > 0 && q_max > q_min, "calibration q range", q_max, "needs 0 < q_min < q_max");
+  }
+};
+
+struct CalibrationRun {
+  ConcreteParameters params;
+  double q = 1;                     // ductility factor relative to the start
+  MonotonicResponse response;
+  double seconds = 0;
+  // Relative errors against the targets (response / target - 1).
+  double error_E = NAN, error_f_c = NAN, error_eps_c = NAN, error_1_5 = NAN, error_2 = NAN;
+};
+
+struct CalibrationReport {
+  std::vector<CalibrationRun> runs;
+  std::size_t best = 0;             // index of the run returned
+  bool converged = false;
+  const CalibrationRun& result() const { return runs.at(best); }
+};
+
+inline double shape_ratio(const MonotonicResponse& r) { return r.f_c / (r.E * r.eps_c); }
+
+inline void score_run(CalibrationRun& run, const MonotonicTargets& t) {
+  const auto& r = run.response;
+  run.error_E = r.E / t.E - 1;
+  run.error_f_c = r.f_c / t.f_c - 1;
+  run.error_eps_c = r.eps_c / t.eps_c - 1;
+  // The branch is judged at the model's own eps_c multiples, against the
+  // target curve at the same multiples, relative to the target stress there.
+  run.error_1_5 = r.stress_1_5 / t.stress(1.5 * t.eps_c) - 1;
+  run.error_2 = r.stress_2 / t.stress(2.0 * t.eps_c) - 1;
+}
+
+inline bool within(const CalibrationRun& r, const CalibrationSettings& s) {
+  return std::abs(r.error_E) <= s.tolerance && std::abs(r.error_f_c) <= s.tolerance &&
+         std::abs(r.error_eps_c) <= s.tolerance;
+}
+
+// `run_monotonic(params)` returns the curve rows of one monotonic test.
+inline CalibrationReport calibrate(
+    const ConcreteParameters& start, const CalibrationSettings& settings,
+    const std::function<std::vector<CurveRow>(const ConcreteParameters&)>& run_monotonic,
+    const std::function<void(const CalibrationRun&)>& on_run = {}) {
+  settings.validate();
+  start.validate();
+  const auto& t = settings.targets;
+  const double target_shape = t.f_c / (t.E * t.eps_c);
+  CalibrationReport report;
+  double q = 1;  // ductility factor relative to the start
+  // (log q, log shape) of earlier runs for the secant.
+  std::vector<std::pair<double, double>> shape_history;
+  ConcreteParameters params = start;
+  for (int k = 0; k < settings.max_runs; ++k) {
+    CalibrationRun run;
+    run.params = params;
+    run.q = q;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto rows = run_monotonic(params);
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run.response = monotonic_response(rows);
+    score_run(run, t);
+    report.runs.push_back(run);
+    if (on_run) on_run(run);
+    const auto& r = run.response;
+    if (!(std::isfinite(r.E) && r.E > 0 && std::isfinite(r.f_c) && r.eps_c > 0))
+      throw Error(detail::concat("calibration run ", k + 1,
+                                 ": no usable monotonic response (E, f_c or eps_c missing)"));
+    auto err = [](const CalibrationRun& x) {
+      return std::abs(x.error_E) + std::abs(x.error_f_c) + std::abs(x.error_eps_c);
+    };
+    if (err(run) < err(report.runs[report.best])) report.best = report.runs.size() - 1;
+    if (within(run, settings)) {
+      report.best = report.runs.size() - 1;
+      report.converged = true;
+      break;
+    }
+    // Shape: secant on log q once two values of q were run, else a first
+    // guess from the sensitivity of a rounder peak to ductility (~ -1/2).
+    shape_history.push_back({std::log(q), std::log(shape_ratio(r))});
+    const double miss = std::log(target_shape) - std::log(shape_ratio(r));
+    double log_q = std::log(q);
+    if (std::abs(miss) > 0.5 * settings.tolerance) {
+      double slope = -0.5;
+      const std::size_t n = shape_history.size();
+      if (n >= 2 && shape_history[n - 1].first != shape_history[n - 2].first) {
+        slope = (shape_history[n - 1].second - shape_history[n - 2].second) /
+                (shape_history[n - 1].first - shape_history[n - 2].first);
+        if (!(slope < -0.02)) slope = -0.5;  // keep the known direction
+      }
+      log_q = std::clamp(log_q + miss / slope, std::log(settings.q_min), std::log(settings.q_max));
+    }
+    // New ductility, then the exact scalings measured on this run (they
+    // leave the shape unchanged; the next run measures what q did).
+    const double k_stress = t.E / r.E, s_strain = t.eps_c / r.eps_c;
+    params = scale_concrete(scale_ductility(params, std::exp(log_q) / q), k_stress, s_strain);
+    q = std::exp(log_q);
+  }
+  return report;
+}
+
+}  // namespace bdem

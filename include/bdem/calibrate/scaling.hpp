@@ -1,0 +1,54 @@
+#pragma once
+// Exact scalings of the concrete model's monotonic response (MODEL.md 6).
+// At a fixed packing and a quasi-static rate, the bond law's stress is a
+// function of strain with parameters of two kinds: moduli and strengths
+// (stresses) and softening scales (strains). Hence
+//   * stress scaling k: every modulus and strength x k (bonds, contacts,
+//     platens) => sigma(eps) -> k sigma(eps):        E, f_c x k; eps_c kept;
+//   * strain scaling s: every strength x s and every softening scale x s,
+//     moduli kept => sigma(eps) -> s sigma(eps / s): f_c, eps_c x s; E kept.
+// Bonds scale exactly; contacts created by failure follow the stress
+// scaling exactly and the strain scaling only approximately (their
+// stiffness is not a strength), which the refinement runs correct.
+// The ratio f_c / (E eps_c) is invariant under both: it is the "shape" the
+// calibration fits with a shape parameter (softening ductility).
+#include <bdem/concrete.hpp>
+
+namespace bdem {
+
+inline CyclicDamageBond<double>::Params scale_bond(CyclicDamageBond<double>::Params p, double k,
+                                                   double s) {
+  p.E_b *= k;
+  p.sigma_t *= k * s;
+  p.sigma_c *= k * s;
+  p.cohesion *= k * s;
+  p.tension_softening *= s;
+  p.compression_softening *= s;
+  p.shear_softening *= s;
+  return p;
+}
+
+inline ConcreteParameters scale_concrete(ConcreteParameters p, double k, double s) {
+  require_positive(k, "stress scaling k");
+  require_positive(s, "strain scaling s");
+  p.mortar = scale_bond(p.mortar, k, s);
+  p.itz = scale_bond(p.itz, k, s);
+  p.contact.young *= k;
+  p.platen.young *= k;
+  return p;
+}
+
+// Softening ductility q: every softening scale x q, strengths kept (the
+// shape parameter of the calibration: more ductile bonds give a fuller
+// curve before the peak and a slower descent after it).
+inline ConcreteParameters scale_ductility(ConcreteParameters p, double q) {
+  require_positive(q, "ductility factor q");
+  for (auto* b : {&p.mortar, &p.itz}) {
+    b->tension_softening *= q;
+    b->compression_softening *= q;
+    b->shear_softening *= q;
+  }
+  return p;
+}
+
+}  // namespace bdem
