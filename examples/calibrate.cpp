@@ -1,6 +1,6 @@
 // Calibrates the concrete model on monotonic compression only (MODEL.md 6):
 // E, f_c and eps_c by the exact stress and strain scalings, the shape ratio
-// f_c / (E eps_c) by the softening ductility; then writes a parameter file
+// f_c / (E eps_c) by the bonds' compressive strength; then writes a parameter file
 // for cyclic_compression and an honest report (every number in it is
 // recomputed from the runs' own curves, which are kept).
 //
@@ -130,7 +130,7 @@ int run(int argc, char** argv) {
                          {"stress_at_2_eps_c", r.response.stress_2}, {"error_E", r.error_E},
                          {"error_f_c", r.error_f_c}, {"error_eps_c", r.error_eps_c},
                          {"error_1.5", r.error_1_5}, {"error_2", r.error_2},
-                         {"ductility_q", r.q}, {"seconds", r.seconds}});
+                         {"shape_factor_q", r.q}, {"seconds", r.seconds}});
   }
   j["total_seconds"] = total;
   std::ofstream(out / "calibration_report.json") << j.dump(2) << '\n';

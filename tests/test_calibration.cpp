@@ -1,6 +1,6 @@
 // The calibration converges on a small sample, and its report is honest.
 // Targets are the response of a known parameter set (the start parameters
-// scaled by known stress, strain and ductility factors), so the calibration
+// scaled by known stress, strain and compressive-strength factors), so the calibration
 // must find a response within its 5 % tolerance on E, f_c and eps_c; every
 // reported number is recomputed here from the runs' own curve rows.
 #include "check.hpp"
@@ -30,6 +30,7 @@ int main() {
     b->compression_softening = 1e-3;
     b->mu_b = 0.8;
     b->mu_r = 0.5;
+    b->sigma_c = 60e6;
   }
   start.bonding.gamma = 0.5;
   CompressionTestSettings ts;
@@ -44,7 +45,7 @@ int main() {
   };
 
   // The truth: known factors away from the start.
-  const ConcreteParameters truth = scale_ductility(scale_concrete(start, 1.25, 0.8), 1.5);
+  const ConcreteParameters truth = scale_compressive_strength(scale_concrete(start, 1.25, 0.8), 0.6);
   final_strain = 3e-3;
   const auto truth_rows = run_monotonic(truth);
   const auto truth_response = monotonic_response(truth_rows);

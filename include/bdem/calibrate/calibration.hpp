@@ -4,9 +4,9 @@
 //   1. Run the start parameters; measure E, f_c, eps_c, the branch.
 //   2. Stress scaling k = E_target / E and strain scaling s = eps_c_target /
 //      eps_c put E and eps_c on target at once. What scaling cannot change
-//      is the shape ratio f_c / (E eps_c); the softening ductility q
-//      (every softening scale x q) is fitted to it by a secant iteration on
-//      log q, each trial followed by the scalings.
+//      is the shape ratio f_c / (E eps_c); a shape parameter q (default:
+//      the bonds' compressive strength factor) is fitted to it by a secant
+//      iteration on log q, each trial followed by the scalings.
 //   3. Stop when E, f_c and eps_c are within their tolerances (and report
 //      the descending branch at 1.5 and 2 eps_c against the target curve),
 //      or after max_runs.
@@ -27,7 +27,8 @@ struct CalibrationSettings {
   double tolerance = 0.05;          // on E, f_c, eps_c (relative)
   double branch_tolerance = 0.10;   // on the stress at 1.5 and 2 eps_c (relative to f_c... of the target curve)
   int max_runs = 6;
-  double q_min = 0.05, q_max = 50;  // bounds of the ductility factor
+  ShapeParameter shape = ShapeParameter::compressive_strength;
+  double q_min = 0.05, q_max = 20;  // bounds of the shape factor
 
   void validate() const {
     targets.validate();
@@ -40,7 +41,7 @@ struct CalibrationSettings {
 
 struct CalibrationRun {
   ConcreteParameters params;
-  double q = 1;                     // ductility factor relative to the start
+  double q = 1;                     // shape factor relative to the start
   MonotonicResponse response;
   double seconds = 0;
   // Relative errors against the targets (response / target - 1).
@@ -111,24 +112,25 @@ inline CalibrationReport calibrate(
       break;
     }
     // Shape: secant on log q once two values of q were run, else a first
-    // guess from the sensitivity of a rounder peak to ductility (~ -1/2).
+    // step from the expected sensitivity.
     shape_history.push_back({std::log(q), std::log(shape_ratio(r))});
     const double miss = std::log(target_shape) - std::log(shape_ratio(r));
     double log_q = std::log(q);
     if (std::abs(miss) > 0.5 * settings.tolerance) {
-      double slope = -0.5;
+      const double expected = shape_sensitivity(settings.shape);
+      double slope = expected;
       const std::size_t n = shape_history.size();
       if (n >= 2 && shape_history[n - 1].first != shape_history[n - 2].first) {
         slope = (shape_history[n - 1].second - shape_history[n - 2].second) /
                 (shape_history[n - 1].first - shape_history[n - 2].first);
-        if (!(slope < -0.02)) slope = -0.5;  // keep the known direction
+        if (!(slope * expected > 0.02 * expected * expected)) slope = expected;  // keep the known direction
       }
       log_q = std::clamp(log_q + miss / slope, std::log(settings.q_min), std::log(settings.q_max));
     }
-    // New ductility, then the exact scalings measured on this run (they
+    // New shape factor, then the exact scalings measured on this run (they
     // leave the shape unchanged; the next run measures what q did).
     const double k_stress = t.E / r.E, s_strain = t.eps_c / r.eps_c;
-    params = scale_concrete(scale_ductility(params, std::exp(log_q) / q), k_stress, s_strain);
+    params = scale_concrete(scale_shape(params, settings.shape, std::exp(log_q) / q), k_stress, s_strain);
     q = std::exp(log_q);
   }
   return report;

@@ -38,9 +38,9 @@ inline ConcreteParameters scale_concrete(ConcreteParameters p, double k, double 
   return p;
 }
 
-// Softening ductility q: every softening scale x q, strengths kept (the
-// shape parameter of the calibration: more ductile bonds give a fuller
-// curve before the peak and a slower descent after it).
+// Softening ductility q: every softening scale x q, strengths kept (a
+// shape parameter: more ductile bonds descend more slowly after the peak;
+// its effect on the shape ratio was measured to be weak, see RESULTS.md).
 inline ConcreteParameters scale_ductility(ConcreteParameters p, double q) {
   require_positive(q, "ductility factor q");
   for (auto* b : {&p.mortar, &p.itz}) {
@@ -49,6 +49,27 @@ inline ConcreteParameters scale_ductility(ConcreteParameters p, double q) {
     b->shear_softening *= q;
   }
   return p;
+}
+
+// Compressive strength factor q: sigma_c of every bond x q (the default
+// shape parameter: bonds that crush earlier round the curve before the
+// peak, lowering f_c / (E eps_c); the residual plateau follows rho_c).
+inline ConcreteParameters scale_compressive_strength(ConcreteParameters p, double q) {
+  require_positive(q, "compressive strength factor q");
+  p.mortar.sigma_c *= q;
+  p.itz.sigma_c *= q;
+  return p;
+}
+
+enum class ShapeParameter { compressive_strength, ductility };
+
+inline ConcreteParameters scale_shape(const ConcreteParameters& p, ShapeParameter which, double q) {
+  return which == ShapeParameter::compressive_strength ? scale_compressive_strength(p, q)
+                                                       : scale_ductility(p, q);
+}
+// Expected d log(shape ratio) / d log q, the first secant step.
+inline double shape_sensitivity(ShapeParameter which) {
+  return which == ShapeParameter::compressive_strength ? 0.5 : -0.5;
 }
 
 }  // namespace bdem
