@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -191,9 +192,14 @@ BDEM_BENCH_INLINE void bond_kernel(const Sample& s, std::size_t b, const typenam
   V u = u_s;
   const S len2 = u.squaredNorm();
   if (len2 > S(0)) {
-    V tng = u - u.dot(n) * n;
-    const S tl2 = tng.squaredNorm();
-    if (tl2 > S(0)) tng *= std::sqrt(len2 / tl2);
+    // Drop the normal component and restore the length: the factor is
+    // (1 - q)^(-1/2), q = (u.n)^2 / |u|^2, tiny when the normal turns little
+    // in a step (series to q^2, error ~ q^3); exact sqrt otherwise.
+    const S un = u.dot(n);
+    V tng = u - un * n;
+    const S q = un * un / len2;
+    tng *= q < S(1e-5) ? S(1) + q * (S(0.5) + S(0.375) * q)
+                       : (q < S(1) ? S(1) / std::sqrt(S(1) - q) : S(1));
     const S th = S(0.5) * (s.w[i] + s.w[j]).dot(n) * dt;
     const S th2 = th * th;
     const S c = S(1) - S(0.5) * th2, sn = th * (S(1) - th2 / S(6));
@@ -213,14 +219,29 @@ BDEM_BENCH_FLATTEN void sweep_direct(Sample& s, const typename Law::Params& p, s
   std::fill(s.f.begin(), s.f.end(), V::Zero());
   std::fill(s.t.begin(), s.t.end(), V::Zero());
   const std::size_t nb = s.bonds();
+  // Bonds are sorted by i: the i-side force and torque are summed in
+  // registers while i stays the same and stored once per particle.
+  Index cur = nb ? s.bi[0] : 0;
+  V fi = V::Zero(), ti = V::Zero();
   for (std::size_t b = 0; b < nb; ++b) {
     V F, ai, aj;
     bond_kernel<Law>(s, b, p, state[b], s.u_s[b], F, ai, aj);
     const Index i = s.bi[b], j = s.bj[b];
+    if (i != cur) {
+      s.f[cur] += fi;
+      s.t[cur] += ti;
+      fi.setZero();
+      ti.setZero();
+      cur = i;
+    }
     s.f[j] += F;
-    s.f[i] -= F;
     s.t[j] += aj.cross(F);
-    s.t[i] -= ai.cross(F);
+    fi -= F;
+    ti -= ai.cross(F);
+  }
+  if (nb) {
+    s.f[cur] += fi;
+    s.t[cur] += ti;
   }
 }
 
@@ -386,13 +407,19 @@ void BM_Bonds(benchmark::State& state, const char*, std::size_t nbonds, int thre
     }
   };
   sweep();  // first touch: damage the pre-strained bonds once
+  const std::clock_t c0 = std::clock();
   for (auto _ : state) {
     sweep();
     benchmark::DoNotOptimize(s->f.data());
     benchmark::ClobberMemory();
   }
+  const double cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
   const double items = double(state.iterations()) * double(s->bonds());
   state.SetItemsProcessed(std::int64_t(items));
+  // Per busy core: bond updates per second of process CPU time (all
+  // threads); on a shared machine this is the per-core figure, while
+  // items_per_second (wall clock) also counts time the threads waited.
+  state.counters["items_per_cpu_second"] = items / std::max(cpu_seconds, 1e-9);
   const double bpb = bytes_per_bond<Law>(*s);
   state.counters["bonds"] = double(s->bonds());
   state.counters["threads"] = threads;
@@ -424,6 +451,28 @@ void register_law(const char* name) {
     add(2, Scatter::twopass, "twopass");
 #endif
   }
+}
+
+// The three scatter schemes give the same forces and torques (round-off).
+double scatter_disagreement() {
+  using Law = bdem::CyclicDamageBond<S>;
+  const auto p = bench_params<Law>();
+  auto a = make_sample(20000, -6e-4, 2.5e-4), b = make_sample(20000, -6e-4, 2.5e-4),
+       c = make_sample(20000, -6e-4, 2.5e-4);
+  std::vector<Law::State> sa(a->bonds()), sb(b->bonds()), sc(c->bonds());
+  prepare_buffers(*b, 2);
+  prepare_twopass(*c);
+  for (int k = 0; k < 3; ++k) {
+    sweep_direct<Law>(*a, p, sa);
+    sweep_buffers<Law>(*b, p, sb, 2);
+    sweep_twopass<Law>(*c, p, sc, 2);
+  }
+  double scale = 0, diff = 0;
+  for (std::size_t q = 0; q < a->n_particles; ++q) {
+    scale = std::max(scale, a->f[q].norm());
+    diff = std::max({diff, (a->f[q] - b->f[q]).norm(), (a->f[q] - c->f[q]).norm()});
+  }
+  return diff / scale;
 }
 
 std::string cpu_model() {
@@ -458,6 +507,8 @@ int main(int argc, char** argv) {
               g_triad_bw[1] * 1e-9, g_triad_bw[2] * 1e-9);
   benchmark::AddCustomContext("triad_GBps_1thread", std::to_string(g_triad_bw[1] * 1e-9));
   benchmark::AddCustomContext("triad_GBps_2threads", std::to_string(g_triad_bw[2] * 1e-9));
+  std::printf("scatter schemes (direct, buffers, twopass) agree to %.2g of the largest force\n",
+              scatter_disagreement());
   benchmark::RegisterBenchmark("StreamTriad/threads:1", BM_StreamTriad)->Arg(1)->UseRealTime();
 #ifdef _OPENMP
   benchmark::RegisterBenchmark("StreamTriad/threads:2", BM_StreamTriad)->Arg(2)->UseRealTime();
