@@ -7,6 +7,8 @@ foreach(src IN LISTS BDEM_EXAMPLE_SOURCES)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE bdem::bdem bdem_dev_flags)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Without --config, the drivers read the shipped default parameter files.
+  target_compile_definitions(${name} PRIVATE BDEM_EXAMPLES_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
   if(nlohmann_json_FOUND)
     target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
     target_compile_definitions(${name} PRIVATE BDEM_HAS_JSON=1)

@@ -198,12 +198,12 @@ inline void usage(const char* program, bool cyclic) {
   std::printf(
       "usage: %s [--config FILE.json] [--out DIR] [--threads N] [--packing FILE] [--preset paper]\n"
       "  Runs a %s compression test of a concrete cylinder between rigid platens.\n"
-      "  --config   parameter file (JSON); see examples/configs/ (default: built-in values)\n"
+      "  --config   parameter file (JSON); default: examples/configs/%s_default.json\n"
       "  --out      output folder (default: out)\n"
       "  --threads  OpenMP threads (default: all)\n"
       "  --packing  packing file (overrides the parameter file)\n"
       "  --preset paper  the full-size 100 x 200 mm sample (hours of run time)\n",
-      program, cyclic ? "cyclic" : "monotonic");
+      program, cyclic ? "cyclic" : "monotonic", cyclic ? "cyclic" : "monotonic");
 }
 
 inline Options parse_options(int argc, char** argv, bool cyclic) {
@@ -355,7 +355,19 @@ inline int run(int argc, char** argv, bool cyclic) {
   // Built-in defaults: the reference concrete (MODEL.md 7).
   cfg.protocol = cyclic ? bdem::Protocol::cyclic(cfg.eps_c, {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}, 0.5e6)
                         : bdem::Protocol::monotonic(3.0 * cfg.eps_c);
-  if (!opt.config.empty()) read_config(opt.config, cfg);
+  std::string config = opt.config;
+#if defined(BDEM_EXAMPLES_CONFIG_DIR)
+  // The shipped, calibrated parameter file is the default.
+  if (config.empty()) {
+    const std::string shipped = std::string(BDEM_EXAMPLES_CONFIG_DIR) +
+                                (cyclic ? "/cyclic_default.json" : "/monotonic_default.json");
+    if (fs::exists(shipped)) config = shipped;
+  }
+#endif
+  if (!config.empty()) {
+    read_config(config, cfg);
+    std::printf("parameters: %s\n", config.c_str());
+  }
   if (!opt.packing.empty()) cfg.packing_file = opt.packing;
   if (opt.paper) cfg.packing_preset = "paper";
 #if defined(_OPENMP)
@@ -497,7 +509,8 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["energy_balance_error_max"] = worst_balance;
     s["quasi_static_indicator_max"] = worst_qs;
     s["packing"] = cfg.packing_file.empty() ? "generated:" + cfg.packing_preset : cfg.packing_file;
-    s["config"] = opt.config.empty() ? Json("built-in defaults") : Json::parse(cfg.config_text);
+    s["config_file"] = config.empty() ? std::string("built-in defaults") : config;
+    s["config"] = config.empty() ? Json("built-in defaults") : Json::parse(cfg.config_text);
     std::ofstream(out / "summary.json") << s.dump(2) << '\n';
   }
   write_gnuplot(out, cyclic);
