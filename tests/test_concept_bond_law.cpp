@@ -88,6 +88,17 @@ int main() {
   a.step(1e-5);
   b.step(1e-5);
   c.step(1e-5);
+  // The scalar type is a template parameter: the float kernels compile and run.
+  bdem::SingleBondDriver<bdem::CyclicDamageBond<float>> af({});
+  bdem::SingleBondDriver<bdem::ParallelBond<float>> bf({});
+  bdem::SingleBondDriver<bdem::CpmBond<float>> cf({});
+  af.ramp({3e-4f, bdem::Vec3<float>(1e-3f, 0, 0)}, 30);
+  bf.ramp({1e-5f, bdem::Vec3<float>(1e-5f, 0, 0)}, 3);
+  cf.ramp({3e-4f, bdem::Vec3<float>(1e-4f, 0, 0)}, 30);
+  if (!(af.state().D_t > 0 && cf.state().omega > 0 && bf.stress().normal > 0)) {
+    std::puts("FAIL float kernels");
+    return 1;
+  }
   std::puts("bond-law contracts hold");
   return 0;
 }
