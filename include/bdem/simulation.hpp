@@ -11,12 +11,38 @@
 //       using NeighbourSearch = bdem::CellGridSearch<double>;
 //       using Integrator = bdem::Leapfrog<double>;
 //     };
+//
+// Performance (docs/PERFORMANCE.md):
+//  * Forces without data races and independent of the thread count. On one
+//    thread each bond adds its force straight into the particle arrays
+//    (bond order). On a team, pass 1 (bond-centric) writes each bond's
+//    force and the two torques into per-bond arrays, pass 2
+//    (particle-centric) lets every particle sum its own contributions
+//    through an incidence list kept in bond order: the same additions in the
+//    same order as the one-thread scatter, so forces, positions and every
+//    output are bit-identical for any thread count. Contacts do the same
+//    after the bonds. Energies are summed over fixed blocks
+//    (core/parallel.hpp).
+//  * The contact loop visits only candidates without an intact bond (in a
+//    bonded sample nearly every candidate is bonded).
+//  * Verlet skin: the lists are rebuilt when some particle moved more than
+//    half the skin since the last build. With an integrator that reports
+//    its largest move (Leapfrog), the sum of those moves bounds every
+//    particle's displacement, and the exact scan over all particles runs
+//    only once that bound reaches half the skin. A boundary or a user that
+//    moves particles directly must call invalidate_neighbours().
+//  * Locality: reorder_particles() sorts the particles along a Hilbert (or
+//    Morton) curve and renumbers bonds and contacts to match; with
+//    settings.reorder_distance > 0 it runs again at a rebuild once some
+//    particle has moved that far since the last reorder.
 #include <bdem/core/bonds.hpp>
 #include <bdem/core/contacts.hpp>
 #include <bdem/core/error.hpp>
 #include <bdem/core/pair_kinematics.hpp>
+#include <bdem/core/parallel.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/core/phase_table.hpp>
+#include <bdem/core/reorder.hpp>
 #include <bdem/integrate/concepts.hpp>
 #include <bdem/integrate/time_step.hpp>
 #include <bdem/laws/concepts.hpp>
@@ -24,11 +50,25 @@
 #include <bdem/search/concepts.hpp>
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <numeric>
 #include <utility>
 #include <vector>
+
+// Feature macros for code that must also build against older engines
+// (benchmarks comparing against a baseline).
+#define BDEM_SIMULATION_HAS_REORDER 1
+#define BDEM_SIMULATION_HAS_PHASE_TIMES 1
+
+#if defined(__GNUC__)
+#define BDEM_FLATTEN [[gnu::flatten]]
+#else
+#define BDEM_FLATTEN
+#endif
 
 namespace bdem {
 
@@ -48,6 +88,13 @@ concept SimulationModel =
     std::same_as<typename M::Scalar, typename M::NeighbourSearch::Scalar> &&
     std::same_as<typename M::Scalar, typename M::Integrator::Scalar>;
 
+// How bond and contact forces reach the particles.
+enum class ForceScheme : std::uint8_t {
+  automatic = 0,  // direct on one thread, gather on a team
+  direct = 1,     // always one thread, scatter into the particle arrays
+  gather = 2,     // two-pass (per-interaction arrays, per-particle sums), any thread count
+};
+
 template <class S>
 struct SimulationSettings {
   S local_damping = S(0);             // Cundall alpha_d in [0, 1)
@@ -55,6 +102,12 @@ struct SimulationSettings {
   S verlet_skin = S(0);               // 0: 0.1 x the smallest radius
   S time_step_safety = S(0.3);        // dt = safety x critical estimate
   S mass_scaling = S(1);              // density (mass and inertia) factor
+  // Reorder the particles along `curve` at a neighbour rebuild once some
+  // particle moved more than this since the last reorder (0: never; every
+  // boundary must then handle reordering, see Simulation::Boundary).
+  S reorder_distance = S(0);
+  SpaceFillingCurve curve = SpaceFillingCurve::hilbert;
+  ForceScheme force_scheme = ForceScheme::automatic;
 
   void validate() const {
     require(std::isfinite(local_damping) && local_damping >= S(0) && local_damping < S(1),
@@ -64,6 +117,12 @@ struct SimulationSettings {
     require(std::isfinite(time_step_safety) && time_step_safety > S(0) && time_step_safety <= S(1),
             "time_step_safety", time_step_safety, "must lie in (0, 1]");
     require_positive(mass_scaling, "mass_scaling");
+    require_non_negative(reorder_distance, "reorder_distance");
+    require(curve == SpaceFillingCurve::morton || curve == SpaceFillingCurve::hilbert, "curve",
+            int(curve), "must be morton (0) or hilbert (1)");
+    require(force_scheme == ForceScheme::automatic || force_scheme == ForceScheme::direct ||
+                force_scheme == ForceScheme::gather,
+            "force_scheme", int(force_scheme), "must be automatic (0), direct (1) or gather (2)");
   }
 };
 
@@ -90,6 +149,20 @@ struct EnergyLedger {
   }
 };
 
+// Wall time per phase of the step, when enabled (enable_phase_timing).
+struct PhaseTimes {
+  enum Phase : std::size_t { neighbours, bonds, contacts, boundaries, integrate, observers, count };
+  std::array<const char*, count> names{"neighbours", "bonds", "contacts+gather", "boundaries",
+                                       "integrate", "observers"};
+  std::array<double, count> seconds{};
+  std::uint64_t steps = 0, rebuilds = 0, exact_skin_checks = 0;
+  double total() const {
+    double t = 0;
+    for (double s : seconds) t += s;
+    return t;
+  }
+};
+
 template <SimulationModel Model>
 class Simulation {
 public:
@@ -104,11 +177,17 @@ public:
   using Contacts = ContactStore<S>;
 
   // A boundary adds forces after bonds and contacts; it may also add the
-  // stiffness it imposes on particles, for the time-step estimate.
+  // stiffness it imposes on particles, for the time-step estimate, and
+  // follow a particle reordering (new index k = old order[k]); one that
+  // keeps particle indices and has no `reorder` forbids reordering.
   struct Boundary {
     std::function<void(Simulation&)> apply;
-    std::function<void(const Simulation&, std::vector<S>&)> add_stiffness;
+    std::function<void(const Simulation&, std::vector<S>&)> add_stiffness = {};
+    std::function<void(Simulation&, const std::vector<Index>&)> reorder = {};
   };
+
+  // Below this many bonds + contacts per thread the forces run on one thread.
+  static constexpr std::size_t parallel_min_interactions = 2048;
 
   Simulation(ParticleStore<S> particles, Table table, SimulationSettings<S> settings = {})
       : particles_(std::move(particles)), table_(std::move(table)), settings_(settings) {
@@ -125,6 +204,8 @@ public:
     if (settings_.verlet_skin == S(0) && !particles_.empty())
       settings_.verlet_skin =
           S(0.1) * *std::min_element(particles_.radius.begin(), particles_.radius.end());
+    particle_id_.resize(particles_.size());
+    std::iota(particle_id_.begin(), particle_id_.end(), Index(0));
   }
 
   // Bonds by Eq. 1 (MODEL.md 2.1), once, before the first step.
@@ -136,11 +217,19 @@ public:
       require(bonds_.length0[b] > S(0), detail::concat("bond ", b, " length"), bonds_.length0[b],
               "particles at the same position cannot be bonded");
     candidates_valid_ = false;
+    bond_incidence_valid_ = false;
     return n;
   }
 
-  void add_boundary(Boundary boundary) { boundaries_.push_back(std::move(boundary)); }
-  void add_boundary(std::function<void(Simulation&)> apply) { boundaries_.push_back({std::move(apply), {}}); }
+  void add_boundary(Boundary boundary) {
+    require(settings_.reorder_distance == S(0) || bool(boundary.reorder),
+            "boundary reorder handler", 0,
+            "settings.reorder_distance > 0 needs boundaries that follow a reordering");
+    boundaries_.push_back(std::move(boundary));
+  }
+  void add_boundary(std::function<void(Simulation&)> apply) {
+    add_boundary(Boundary{std::move(apply), {}, [](Simulation&, const std::vector<Index>&) {}});
+  }
   // Called after every `every`-th step (and never more often).
   void add_observer(std::uint64_t every, std::function<void(const Simulation&)> observer) {
     require(every > 0, "observer interval", every, "must be >= 1");
@@ -193,31 +282,73 @@ public:
   }
 
   void step() {
+    Clock clock(timing_ ? &times_ : nullptr);
     if (!candidates_valid_ || needs_rebuild()) rebuild_candidates();
     if (dt_ <= S(0)) choose_time_step();
-    particles_.clear_forces();
-    bond_forces();
-    contact_forces();
+    clock.lap(PhaseTimes::neighbours);
+    const std::size_t work = bonds_.size() + contacts_.size();
+    const int threads = settings_.force_scheme == ForceScheme::direct
+                            ? 1
+                            : team_size(work, parallel_min_interactions);
+    if (threads > 1 || settings_.force_scheme == ForceScheme::gather)
+      gathered_forces(threads, clock);
+    else
+      direct_forces(clock);
     for (auto& boundary : boundaries_) boundary.apply(*this);
+    clock.lap(PhaseTimes::boundaries);
     IntegratorSettings<S> integ{settings_.local_damping, settings_.gravity};
     const StepReport<S> report = IntegratorType::advance(particles_, dt_, integ);
     energy_.kinetic = report.kinetic_energy;
     energy_.damping_dissipated += report.damping_work;
     energy_.gravity_work += report.gravity_work;
+    moved_bound_ += report.max_displacement;
     ++step_;
     time_ += dt_;
+    clock.lap(PhaseTimes::integrate);
     for (auto& [every, observer] : observers_)
       if (step_ % every == 0) observer(*this);
+    clock.lap(PhaseTimes::observers);
+    if (timing_) ++times_.steps;
   }
 
   void run(std::uint64_t steps) {
     for (std::uint64_t s = 0; s < steps; ++s) step();
   }
 
+  // Sorts the particles along a space-filling curve (core/reorder.hpp) and
+  // renumbers bonds (re-sorted by particle), contacts (history kept) and
+  // the Verlet reference positions; boundaries follow through their
+  // `reorder` handler. Returns the order applied (new k = old order[k]).
+  // Physics is unchanged; the summation order changes, so results agree
+  // with an unordered run up to round-off only.
+  std::vector<Index> reorder_particles() { return reorder_particles(settings_.curve); }
+  std::vector<Index> reorder_particles(SpaceFillingCurve curve) {
+    for (std::size_t k = 0; k < boundaries_.size(); ++k)
+      require(bool(boundaries_[k].reorder), detail::concat("boundary ", k, " reorder handler"), 0,
+              "this boundary keeps particle indices and cannot follow a reordering; reorder "
+              "before adding it");
+    std::vector<Index> order =
+        spatial_order(std::span<const Vec3<S>>(particles_.position), curve);
+    apply_order(order);
+    return order;
+  }
+  // The particle's index when the Simulation was constructed.
+  const std::vector<Index>& particle_ids() const { return particle_id_; }
+
+  // Positions were changed outside the integrator: check the Verlet skin
+  // (exactly) at the next step.
+  void invalidate_neighbours() { moved_bound_ = std::numeric_limits<S>::infinity(); }
+
+  void enable_phase_timing(bool on = true) { timing_ = on; }
+  const PhaseTimes& phase_times() const { return times_; }
+
   // Accessors.
   ParticleStore<S>& particles() { return particles_; }
   const ParticleStore<S>& particles() const { return particles_; }
-  Bonds& bonds() { return bonds_; }
+  Bonds& bonds() {
+    bond_incidence_valid_ = false;  // the caller may add or reorder bonds
+    return bonds_;
+  }
   const Bonds& bonds() const { return bonds_; }
   const Contacts& contacts() const { return contacts_; }
   const Table& table() const { return table_; }
@@ -235,6 +366,41 @@ public:
   std::size_t active_contacts() const { return contacts_.active(); }
 
 private:
+  // What a breaking bond leaves for the crack record (filled in the loop,
+  // recorded in bond order afterwards).
+  struct Breakage {
+    std::size_t bond;
+    BondFailure mode;
+    Vec3<S> position;
+    S normal_strain, shear_strain;
+  };
+
+  class Clock {
+  public:
+    explicit Clock(PhaseTimes* t) : times_(t) {
+      if (times_) last_ = std::chrono::steady_clock::now();
+    }
+    void lap(std::size_t phase) {
+      if (!times_) return;
+      const auto now = std::chrono::steady_clock::now();
+      times_->seconds[phase] += std::chrono::duration<double>(now - last_).count();
+      last_ = now;
+    }
+    bool on() const { return times_ != nullptr; }
+    // Splits the time since the last lap at `mid` between two phases.
+    void split(std::size_t first, std::chrono::steady_clock::time_point mid, std::size_t second) {
+      if (!times_) return;
+      const auto now = std::chrono::steady_clock::now();
+      times_->seconds[first] += std::chrono::duration<double>(mid - last_).count();
+      times_->seconds[second] += std::chrono::duration<double>(now - mid).count();
+      last_ = now;
+    }
+
+  private:
+    PhaseTimes* times_;
+    std::chrono::steady_clock::time_point last_{};
+  };
+
   void choose_time_step() {
     const S critical = critical_time_step();
     require(std::isfinite(critical), "critical time step", critical,
@@ -242,14 +408,35 @@ private:
     dt_ = settings_.time_step_safety * critical;
   }
 
-  bool needs_rebuild() const {
-    const S limit2 = S(0.25) * settings_.verlet_skin * settings_.verlet_skin;
-    for (std::size_t p = 0; p < particles_.size(); ++p)
-      if ((particles_.position[p] - built_at_[p]).squaredNorm() > limit2) return true;
+  // --- Verlet lists --------------------------------------------------------
+
+  static constexpr bool integrator_reports_moves = [] {
+    if constexpr (requires { IntegratorType::reports_max_displacement; })
+      return bool(IntegratorType::reports_max_displacement);
+    else
+      return false;
+  }();
+
+  bool needs_rebuild() {
+    const S half = S(0.5) * settings_.verlet_skin;
+    // The bound sums the largest move of each step: no particle moved more.
+    // The 1 % margin covers the round-off of the sum and of the positions.
+    if (integrator_reports_moves && moved_bound_ < S(0.99) * half) return false;
+    if (timing_) ++times_.exact_skin_checks;
+    const S limit2 = half * half;
+    S worst = 0;
+    for (std::size_t p = 0; p < particles_.size(); ++p) {
+      const S d2 = (particles_.position[p] - built_at_[p]).squaredNorm();
+      if (d2 > limit2) return true;
+      worst = std::max(worst, d2);
+    }
+    moved_bound_ = std::sqrt(worst);
     return false;
   }
 
   void rebuild_candidates() {
+    if (timing_) ++times_.rebuilds;
+    if (settings_.reorder_distance > S(0) && moved_far_since_reorder()) reorder_particles();
     search_.find_pairs(std::span<const Vec3<S>>(particles_.position),
                        std::span<const S>(particles_.radius), S(1), settings_.verlet_skin, pairs_);
     bond_keys_.resize(bonds_.size());
@@ -258,8 +445,42 @@ private:
     std::sort(bond_keys_.begin(), bond_keys_.end());
     contacts_.rebuild(pairs_, bond_keys_);
     built_at_ = particles_.position;
+    moved_bound_ = S(0);
     candidates_valid_ = true;
+    contact_lists_valid_ = false;
     if (!dt_forced_ && dt_ > S(0)) choose_time_step();
+  }
+
+  bool moved_far_since_reorder() {
+    if (reordered_at_.size() != particles_.size()) {
+      reordered_at_ = particles_.position;
+      return false;
+    }
+    const S limit2 = settings_.reorder_distance * settings_.reorder_distance;
+    for (std::size_t p = 0; p < particles_.size(); ++p)
+      if ((particles_.position[p] - reordered_at_[p]).squaredNorm() > limit2) return true;
+    return false;
+  }
+
+  void apply_order(const std::vector<Index>& order) {
+    bool identity = true;
+    for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
+    if (!identity) {
+      particles_.permute(order);
+      auto ids = particle_id_;
+      for (std::size_t k = 0; k < order.size(); ++k) particle_id_[k] = ids[order[k]];
+      if (built_at_.size() == order.size()) {
+        auto copy = built_at_;
+        for (std::size_t k = 0; k < order.size(); ++k) built_at_[k] = copy[order[k]];
+      }
+      bonds_.renumber(order);
+      bonds_.sort_by_particles();
+      contacts_.renumber(order);
+      bond_incidence_valid_ = false;
+      contact_lists_valid_ = false;
+      for (auto& boundary : boundaries_) boundary.reorder(*this, order);
+    }
+    reordered_at_ = particles_.position;
   }
 
   ContactGeometry<S> contact_geometry(Index a, Index b) const {
@@ -269,63 +490,190 @@ private:
     return {ra + rb - dist, ra * rb / (ra + rb), S(0), ma * mb / (ma + mb)};
   }
 
-  void bond_forces() {
-    auto& P = particles_;
-    auto& B = bonds_;
-    S stored = 0, work = 0;
-    bool any_broken = false;
-    remove_.assign(B.size(), 0);
-    for (std::size_t b = 0; b < B.size(); ++b) {
-      const Index i = B.i[b], j = B.j[b];
-      const PairFrame<S> f = pair_frame(P.position[i], P.position[j], P.velocity[i],
-                                        P.velocity[j], P.spin[i], P.spin[j], B.branch_i[b]);
-      advance_shear_displacement(B.shear_displacement[b], f, P.spin[i], P.spin[j], dt_);
-      const S l0 = B.length0[b];
-      BondStrain<S> e{(f.distance - l0) / l0, B.shear_displacement[b] / l0};
-      const auto& params = bond_params_[B.pair[b]];
-      const BondStress<S> s = BondLawType::respond(params, B.state[b], e);
-      B.shear_displacement[b] = e.shear * l0;
-      const S area = B.area[b];
-      const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
-      P.force[j] += force_j;
-      P.force[i] -= force_j;
-      P.torque[j] += f.arm_j.cross(force_j);
-      P.torque[i] -= f.arm_i.cross(force_j);
-      // Power into the bond: -F_j . (v_j - v_i) at the contact point.
-      work -= force_j.dot(f.relative_velocity);
-      B.normal_force[b] = s.normal * area;
-      B.damage[b] = s.damage;
-      stored += BondLawType::stored_energy_density(params, B.state[b], e) * area * l0;
-      if (s.failure != BondFailure::none) {
-        remove_[b] = 1;
-        any_broken = true;
-        B.broken.push_back({B.id[b], i, j, B.pair[b], s.failure, step_, time_,
-                            P.position[i] + f.arm_i, e.normal, e.shear.norm()});
-      }
+  // --- lists for the loops ---------------------------------------------------
+
+  // CSR over particles of (bond << 1 | side), side 1: the particle is j;
+  // entries in bond order, so a gather adds exactly as the scatter does.
+  void build_incidence(std::size_t particles, const std::vector<Index>& i,
+                              const std::vector<Index>& j, const std::vector<Index>* subset,
+                              std::vector<Index>& offsets, std::vector<Index>& entries) {
+    const std::size_t m = subset ? subset->size() : i.size();
+    require(m < (std::size_t(1) << 31), "interaction count", m,
+            "must be below 2^31 for the parallel force gather");
+    offsets.assign(particles + 1, 0);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t c = subset ? (*subset)[k] : k;
+      ++offsets[i[c] + 1];
+      ++offsets[j[c] + 1];
     }
-    energy_.bond_stored = stored;
-    energy_.bond_work += work * dt_;
-    if (any_broken) {
-      for (std::size_t b = 0; b < B.size(); ++b)
-        if (remove_[b]) contacts_.release_bond(B.i[b], B.j[b]);
-      B.compact(remove_);
+    for (std::size_t p = 0; p < particles; ++p) offsets[p + 1] += offsets[p];
+    entries.resize(offsets[particles]);
+    fill_.assign(offsets.begin(), offsets.end() - 1);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t c = subset ? (*subset)[k] : k;
+      entries[fill_[i[c]]++] = Index(c << 1);
+      entries[fill_[j[c]]++] = Index(c << 1 | 1);
     }
   }
 
-  void contact_forces() {
+  void ensure_bond_incidence() {
+    if (bond_incidence_valid_) return;
+    build_incidence(particles_.size(), bonds_.i, bonds_.j, nullptr, bond_offsets_, bond_entries_);
+    bond_incidence_valid_ = true;
+  }
+
+  // Candidates without an intact bond, in candidate order, with their
+  // phase pair; and their incidence for the gather.
+  void ensure_contact_lists(bool incidence) {
+    if (!contact_lists_valid_) {
+      active_.clear();
+      contact_pair_.resize(contacts_.size());
+      for (std::size_t c = 0; c < contacts_.size(); ++c) {
+        if (contacts_.bonded[c]) continue;
+        active_.push_back(Index(c));
+        contact_pair_[c] = pair_of(contacts_.i[c], contacts_.j[c]);
+      }
+      contact_lists_valid_ = true;
+      contact_incidence_valid_ = false;
+    }
+    if (incidence && !contact_incidence_valid_) {
+      build_incidence(particles_.size(), contacts_.i, contacts_.j, &active_, contact_offsets_,
+                      contact_entries_);
+      contact_incidence_valid_ = true;
+    }
+  }
+
+  // --- bonds -------------------------------------------------------------------
+
+  // One block of bonds. Direct: adds forces and torques to the particles;
+  // else writes them to the per-bond arrays. The arithmetic is the same
+  // either way (and the same as in the first engine).
+  template <bool Direct>
+  BDEM_FLATTEN void bond_block(std::size_t b0, std::size_t b1, S* partial,
+                               std::vector<Breakage>& broken) {
+    auto& P = particles_;
+    auto& B = bonds_;
+    const Vec3<S>* const x = P.position.data();
+    const Vec3<S>* const v = P.velocity.data();
+    const Vec3<S>* const w = P.spin.data();
+    Vec3<S>* const force = P.force.data();
+    Vec3<S>* const torque = P.torque.data();
+    const Index* const bi = B.i.data();
+    const Index* const bj = B.j.data();
+    const PairIndex* const pair = B.pair.data();
+    const S* const length0 = B.length0.data();
+    const S* const area_of = B.area.data();
+    const S* const branch = B.branch_i.data();
+    Vec3<S>* const shear = B.shear_displacement.data();
+    auto* const state = B.state.data();
+    S* const normal_force = B.normal_force.data();
+    S* const damage = B.damage.data();
+    const auto* const params_of = bond_params_.data();
+    Vec3<S>* const out_f = bond_force_.data();
+    Vec3<S>* const out_ti = bond_torque_i_.data();
+    Vec3<S>* const out_tj = bond_torque_j_.data();
+    const S dt = dt_;
+    S stored = 0, work = 0;
+    for (std::size_t b = b0; b < b1; ++b) {
+      const Index i = bi[b], j = bj[b];
+      const PairFrame<S> f = pair_frame(x[i], x[j], v[i], v[j], w[i], w[j], branch[b]);
+      Vec3<S> u = shear[b];
+      advance_shear_displacement(u, f, w[i], w[j], dt);
+      const S l0 = length0[b];
+      BondStrain<S> e{(f.distance - l0) / l0, u / l0};
+      const auto& params = params_of[pair[b]];
+      const BondStress<S> s = BondLawType::respond(params, state[b], e);
+      shear[b] = e.shear * l0;
+      const S area = area_of[b];
+      const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
+      if constexpr (Direct) {
+        force[j] += force_j;
+        force[i] -= force_j;
+        torque[j] += f.arm_j.cross(force_j);
+        torque[i] -= f.arm_i.cross(force_j);
+      } else {
+        out_f[b] = force_j;
+        out_tj[b] = f.arm_j.cross(force_j);
+        out_ti[b] = f.arm_i.cross(force_j);
+      }
+      // Power into the bond: -F_j . (v_j - v_i) at the contact point.
+      work -= force_j.dot(f.relative_velocity);
+      normal_force[b] = s.normal * area;
+      damage[b] = s.damage;
+      stored += BondLawType::stored_energy_density(params, state[b], e) * area * l0;
+      if (s.failure != BondFailure::none) [[unlikely]]
+        broken.push_back({b, s.failure, x[i] + f.arm_i, e.normal, e.shear.norm()});
+    }
+    partial[0] = stored;
+    partial[1] = work;
+  }
+
+  // Records the broken bonds (bond order), frees their contact candidates.
+  // The rows are compacted by compact_broken().
+  void record_broken() {
+    auto& B = bonds_;
+    for (const auto& k : breakages_) {
+      const std::size_t b = k.bond;
+      B.broken.push_back({B.id[b], B.i[b], B.j[b], B.pair[b], k.mode, step_, time_, k.position,
+                          k.normal_strain, k.shear_strain});
+    }
+    for (const auto& k : breakages_) contacts_.release_bond(B.i[k.bond], B.j[k.bond]);
+    contact_lists_valid_ = false;
+  }
+  void compact_broken() {
+    remove_.assign(bonds_.size(), 0);
+    for (const auto& k : breakages_) remove_[k.bond] = 1;
+    bonds_.compact(remove_);
+    bond_incidence_valid_ = false;
+    breakages_.clear();
+  }
+
+  void sum_bond_partials(std::size_t blocks) {
+    S stored = 0, work = 0;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      stored += bond_partial_[2 * k];
+      work += bond_partial_[2 * k + 1];
+    }
+    energy_.bond_stored = stored;
+    energy_.bond_work += work * dt_;
+  }
+
+  // --- contacts ------------------------------------------------------------------
+
+  template <bool Direct>
+  BDEM_FLATTEN void contact_block(std::size_t a0, std::size_t a1, S* partial) {
     auto& P = particles_;
     auto& C = contacts_;
+    const Vec3<S>* const x = P.position.data();
+    const Vec3<S>* const v = P.velocity.data();
+    const Vec3<S>* const w = P.spin.data();
+    const S* const radius = P.radius.data();
+    const S* const mass = P.mass.data();
+    Vec3<S>* const force = P.force.data();
+    Vec3<S>* const torque = P.torque.data();
+    const Index* const ci = C.i.data();
+    const Index* const cj = C.j.data();
+    Vec3<S>* const shear = C.shear_displacement.data();
+    std::uint8_t* const touching = C.touching.data();
+    S* const normal_force = C.normal_force.data();
+    const Index* const active = active_.data();
+    const PairIndex* const pair = contact_pair_.data();
+    Vec3<S>* const out_f = contact_force_.data();
+    Vec3<S>* const out_ti = contact_torque_i_.data();
+    Vec3<S>* const out_tj = contact_torque_j_.data();
+    const S dt = dt_;
     S stored = 0, slip = 0;
-    for (std::size_t c = 0; c < C.size(); ++c) {
-      const Index i = C.i[c], j = C.j[c];
-      const S ri = P.radius[i], rj = P.radius[j];
-      const Vec3<S> d = P.position[j] - P.position[i];
+    for (std::size_t a = a0; a < a1; ++a) {
+      const std::size_t c = active[a];
+      const Index i = ci[c], j = cj[c];
+      const S ri = radius[i], rj = radius[j];
+      const Vec3<S> d = x[j] - x[i];
       const S reach = ri + rj;
-      if (C.bonded[c] || d.squaredNorm() >= reach * reach) {
-        if (C.touching[c]) {
-          C.touching[c] = 0;
-          C.shear_displacement[c].setZero();
-          C.normal_force[c] = S(0);
+      if (d.squaredNorm() >= reach * reach) {
+        if (touching[c]) {
+          touching[c] = 0;
+          shear[c].setZero();
+          normal_force[c] = S(0);
         }
         continue;
       }
@@ -333,27 +681,181 @@ private:
       const S overlap = reach - dist;
       // Contact point in the middle of the overlap.
       const S fraction_i = (ri - S(0.5) * overlap) / dist;
-      const PairFrame<S> f = pair_frame(P.position[i], P.position[j], P.velocity[i],
-                                        P.velocity[j], P.spin[i], P.spin[j], fraction_i);
-      Vec3<S>& u_s = C.shear_displacement[c];
-      advance_shear_displacement(u_s, f, P.spin[i], P.spin[j], dt_);
-      const S mi = P.mass[i], mj = P.mass[j];
+      const PairFrame<S> f = pair_frame(x[i], x[j], v[i], v[j], w[i], w[j], fraction_i);
+      Vec3<S>& u_s = shear[c];
+      advance_shear_displacement(u_s, f, w[i], w[j], dt);
+      const S mi = mass[i], mj = mass[j];
       const ContactGeometry<S> g{overlap, ri * rj / reach, -f.relative_velocity.dot(f.normal),
                                  mi * mj / (mi + mj)};
-      const ContactForce<S> cf =
-          ContactLawType::respond(contact_params_[pair_of(i, j)], g, u_s);
+      const ContactForce<S> cf = ContactLawType::respond(contact_params_[pair[c]], g, u_s);
       const Vec3<S> force_j = cf.normal * f.normal + cf.tangential;
-      P.force[j] += force_j;
-      P.force[i] -= force_j;
-      P.torque[j] += f.arm_j.cross(force_j);
-      P.torque[i] -= f.arm_i.cross(force_j);
-      C.touching[c] = 1;
-      C.normal_force[c] = cf.normal;
+      if constexpr (Direct) {
+        force[j] += force_j;
+        force[i] -= force_j;
+        torque[j] += f.arm_j.cross(force_j);
+        torque[i] -= f.arm_i.cross(force_j);
+      } else {
+        out_f[c] = force_j;
+        out_tj[c] = f.arm_j.cross(force_j);
+        out_ti[c] = f.arm_i.cross(force_j);
+      }
+      touching[c] = 1;
+      normal_force[c] = cf.normal;
       stored += cf.stored_energy;
       slip += cf.slip_work;
     }
+    partial[0] = stored;
+    partial[1] = slip;
+  }
+
+  void sum_contact_partials(std::size_t blocks) {
+    S stored = 0, slip = 0;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      stored += contact_partial_[2 * k];
+      slip += contact_partial_[2 * k + 1];
+    }
     energy_.contact_stored = stored;
     energy_.friction_dissipated += slip;
+  }
+
+  // --- one thread: scatter ----------------------------------------------------------
+
+  void direct_forces(Clock& clock) {
+    particles_.clear_forces();
+    const std::size_t nb = bonds_.size(), bond_blocks = block_count(nb);
+    bond_partial_.resize(2 * bond_blocks);
+    breakages_.clear();
+    for (std::size_t k = 0; k < bond_blocks; ++k)
+      bond_block<true>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
+                       &bond_partial_[2 * k], breakages_);
+    sum_bond_partials(bond_blocks);
+    if (!breakages_.empty()) {
+      record_broken();
+      compact_broken();
+    }
+    clock.lap(PhaseTimes::bonds);
+    ensure_contact_lists(false);
+    const std::size_t na = active_.size(), contact_blocks = block_count(na);
+    contact_partial_.resize(2 * contact_blocks);
+    for (std::size_t k = 0; k < contact_blocks; ++k)
+      contact_block<true>(k * reduction_block, std::min(na, (k + 1) * reduction_block),
+                          &contact_partial_[2 * k]);
+    sum_contact_partials(contact_blocks);
+    clock.lap(PhaseTimes::contacts);
+  }
+
+  // --- a team: bond-centric pass, then particle-centric gather ---------------------
+
+  BDEM_FLATTEN void gather_block(std::size_t p0, std::size_t p1) {
+    Vec3<S>* const force = particles_.force.data();
+    Vec3<S>* const torque = particles_.torque.data();
+    const Index* const bo = bond_offsets_.data();
+    const Index* const be = bond_entries_.data();
+    const Vec3<S>* const bf = bond_force_.data();
+    const Vec3<S>* const bti = bond_torque_i_.data();
+    const Vec3<S>* const btj = bond_torque_j_.data();
+    const Index* const co = contact_offsets_.data();
+    const Index* const ce = contact_entries_.data();
+    const Vec3<S>* const cf = contact_force_.data();
+    const Vec3<S>* const cti = contact_torque_i_.data();
+    const Vec3<S>* const ctj = contact_torque_j_.data();
+    const std::uint8_t* const touching = contacts_.touching.data();
+    for (std::size_t p = p0; p < p1; ++p) {
+      Vec3<S> f = Vec3<S>::Zero(), t = Vec3<S>::Zero();
+      for (Index k = bo[p]; k < bo[p + 1]; ++k) {
+        const Index e = be[k], b = e >> 1;
+        if (e & 1) {
+          f += bf[b];
+          t += btj[b];
+        } else {
+          f -= bf[b];
+          t -= bti[b];
+        }
+      }
+      for (Index k = co[p]; k < co[p + 1]; ++k) {
+        const Index e = ce[k], c = e >> 1;
+        if (!touching[c]) continue;
+        if (e & 1) {
+          f += cf[c];
+          t += ctj[c];
+        } else {
+          f -= cf[c];
+          t -= cti[c];
+        }
+      }
+      force[p] = f;
+      torque[p] = t;
+    }
+  }
+
+  void gathered_forces(int threads, Clock& clock) {
+    const std::size_t n = particles_.size();
+    ensure_bond_incidence();
+    ensure_contact_lists(true);
+    const std::size_t nb = bonds_.size(), bond_blocks = block_count(nb);
+    bond_partial_.resize(2 * bond_blocks);
+    bond_force_.resize(nb);
+    bond_torque_i_.resize(nb);
+    bond_torque_j_.resize(nb);
+    contact_force_.resize(contacts_.size());
+    contact_torque_i_.resize(contacts_.size());
+    contact_torque_j_.resize(contacts_.size());
+    if (team_broken_.size() < std::size_t(threads)) team_broken_.resize(std::size_t(threads));
+    for (auto& list : team_broken_) list.clear();
+    const std::size_t particle_blocks = block_count(n);
+    std::size_t contact_blocks = 0;
+    const bool timed = clock.on();
+    std::chrono::steady_clock::time_point bonds_done{};
+    auto after_bonds = [&] {  // one thread, between the passes
+      if (timed) bonds_done = std::chrono::steady_clock::now();
+      breakages_.clear();
+      for (const auto& list : team_broken_) breakages_.insert(breakages_.end(), list.begin(), list.end());
+      if (!breakages_.empty()) {
+        record_broken();
+        ensure_contact_lists(true);
+      }
+      contact_blocks = block_count(active_.size());
+      contact_partial_.resize(2 * contact_blocks);
+    };
+    auto contacts = [&](std::size_t k) {
+      contact_block<false>(k * reduction_block, std::min(active_.size(), (k + 1) * reduction_block),
+                           &contact_partial_[2 * k]);
+    };
+    auto gather = [&](std::size_t k) {
+      gather_block(k * reduction_block, std::min(n, (k + 1) * reduction_block));
+    };
+    if (threads <= 1) {
+      for (std::size_t k = 0; k < bond_blocks; ++k)
+        bond_block<false>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
+                          &bond_partial_[2 * k], team_broken_[0]);
+      after_bonds();
+      for (std::size_t k = 0; k < contact_blocks; ++k) contacts(k);
+      for (std::size_t k = 0; k < particle_blocks; ++k) gather(k);
+    } else {
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads)
+      {
+        auto& broken = team_broken_[std::size_t(omp_get_thread_num())];
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(bond_blocks); ++k) {
+          const std::size_t kk = std::size_t(k);
+          bond_block<false>(kk * reduction_block, std::min(nb, (kk + 1) * reduction_block),
+                            &bond_partial_[2 * kk], broken);
+        }
+#pragma omp single
+        after_bonds();
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(contact_blocks); ++k) contacts(std::size_t(k));
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(particle_blocks); ++k) gather(std::size_t(k));
+      }
+#endif
+    }
+    sum_bond_partials(bond_blocks);
+    sum_contact_partials(contact_blocks);
+    if (!breakages_.empty()) compact_broken();
+    // The bonds phase ends inside the region, where the passes meet.
+    clock.split(PhaseTimes::bonds, bonds_done, PhaseTimes::contacts);
   }
 
   ParticleStore<S> particles_;
@@ -366,11 +868,25 @@ private:
   SearchType search_;
   PairList pairs_;
   std::vector<std::uint64_t> bond_keys_;
-  Vec3Column<S> built_at_;
+  Vec3Column<S> built_at_, reordered_at_;
+  S moved_bound_ = S(0);
+  std::vector<Index> particle_id_;
   std::vector<std::uint8_t> remove_;
+  std::vector<Breakage> breakages_;
+  std::vector<std::vector<Breakage>> team_broken_;
+  std::vector<S> bond_partial_, contact_partial_;
+  // Gather path: per-interaction results and incidence lists.
+  Vec3Column<S> bond_force_, bond_torque_i_, bond_torque_j_;
+  Vec3Column<S> contact_force_, contact_torque_i_, contact_torque_j_;
+  std::vector<Index> bond_offsets_, bond_entries_, contact_offsets_, contact_entries_;
+  std::vector<Index> active_, fill_;
+  std::vector<PairIndex> contact_pair_;
+  bool bond_incidence_valid_ = false, contact_lists_valid_ = false, contact_incidence_valid_ = false;
   std::vector<Boundary> boundaries_;
   std::vector<std::pair<std::uint64_t, std::function<void(const Simulation&)>>> observers_;
   EnergyLedger<S> energy_;
+  bool timing_ = false;
+  PhaseTimes times_;
   S dt_ = S(0);
   bool dt_forced_ = false;
   bool candidates_valid_ = false;

@@ -6,6 +6,7 @@
 #include <bdem/core/vector.hpp>
 #include <bdem/laws/concepts.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -89,6 +90,30 @@ public:
     shear_displacement.resize(w);
     state.resize(w);
     return removed;
+  }
+
+  // Reorders the bond rows: new row k is old row rows[k] (rows is a
+  // permutation of [0, size())). Identities and the crack record stay.
+  void permute_rows(const std::vector<std::size_t>& rows) {
+    auto apply = [&](auto& column) {
+      auto copy = column;
+      for (std::size_t k = 0; k < rows.size(); ++k) column[k] = copy[rows[k]];
+    };
+    apply(id); apply(i); apply(j); apply(pair); apply(length0); apply(area); apply(branch_i);
+    apply(shear_displacement); apply(state); apply(normal_force); apply(damage);
+  }
+
+  // Sorts the rows by (i, j), the order create_bonds makes and the loops
+  // read best (particle i's bonds together, j ascending).
+  void sort_by_particles() {
+    std::vector<std::size_t> rows(size());
+    for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = k;
+    std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) {
+      return i[a] != i[b] ? i[a] < i[b] : (j[a] != j[b] ? j[a] < j[b] : a < b);
+    });
+    bool sorted = true;
+    for (std::size_t k = 0; k < rows.size() && sorted; ++k) sorted = rows[k] == k;
+    if (!sorted) permute_rows(rows);
   }
 
   // Renames particle indices after a particle permutation (new k = old order[k]).

@@ -67,6 +67,33 @@ public:
       }
   }
 
+  // Renames particle indices after a particle permutation (new k = old
+  // order[k]) and restores the row order; the history of each pair is kept
+  // (a swapped pair's shear displacement changes sign: it is that of j
+  // relative to i).
+  void renumber(const std::vector<Index>& order) {
+    std::vector<Index> new_index(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) new_index[order[k]] = Index(k);
+    for (std::size_t c = 0; c < size(); ++c) {
+      Index a = new_index[i[c]], b = new_index[j[c]];
+      if (a > b) {
+        std::swap(a, b);
+        shear_displacement[c] = -shear_displacement[c];
+      }
+      i[c] = a;
+      j[c] = b;
+    }
+    std::vector<std::size_t> rows(size());
+    for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = k;
+    std::sort(rows.begin(), rows.end(),
+              [&](std::size_t x, std::size_t y) { return pair_key(i[x], j[x]) < pair_key(i[y], j[y]); });
+    auto apply = [&](auto& column) {
+      auto copy = column;
+      for (std::size_t k = 0; k < rows.size(); ++k) column[k] = copy[rows[k]];
+    };
+    apply(i); apply(j); apply(shear_displacement); apply(touching); apply(bonded); apply(normal_force);
+  }
+
   static std::uint64_t pair_key(Index a, Index b) {
     return (std::uint64_t(a) << 32) | std::uint64_t(b);
   }

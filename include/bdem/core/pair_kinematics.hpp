@@ -23,39 +23,69 @@ struct PairFrame {
 };
 
 // `fraction_i` places the contact point at x_i + fraction_i * d.
+//
+// Written component by component: the same operations, in the same order,
+// as the Eigen expressions they replace (Eigen evaluates a 3-vector dot as
+// (x0 y0 + x1 y1) + x2 y2, so results are bit-identical), without the
+// shuffles of Eigen's 2+1 packet split of 3-vectors under SSE2.
 template <class S>
 inline PairFrame<S> pair_frame(const Vec3<S>& xi, const Vec3<S>& xj, const Vec3<S>& vi,
                                const Vec3<S>& vj, const Vec3<S>& wi, const Vec3<S>& wj,
                                S fraction_i) {
   PairFrame<S> f;
-  const Vec3<S> d = xj - xi;
-  f.distance = d.norm();
-  f.normal = d / f.distance;
-  f.arm_i = fraction_i * d;
-  f.arm_j = (fraction_i - S(1)) * d;
-  f.relative_velocity = (vj + wj.cross(f.arm_j)) - (vi + wi.cross(f.arm_i));
+  const S d0 = xj[0] - xi[0], d1 = xj[1] - xi[1], d2 = xj[2] - xi[2];
+  const S dist = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+  f.distance = dist;
+  f.normal = Vec3<S>(d0 / dist, d1 / dist, d2 / dist);
+  const S fj = fraction_i - S(1);
+  const S ai0 = fraction_i * d0, ai1 = fraction_i * d1, ai2 = fraction_i * d2;
+  const S aj0 = fj * d0, aj1 = fj * d1, aj2 = fj * d2;
+  f.arm_i = Vec3<S>(ai0, ai1, ai2);
+  f.arm_j = Vec3<S>(aj0, aj1, aj2);
+  // (v_j + w_j x arm_j) - (v_i + w_i x arm_i)
+  const S cj0 = wj[1] * aj2 - wj[2] * aj1, cj1 = wj[2] * aj0 - wj[0] * aj2,
+          cj2 = wj[0] * aj1 - wj[1] * aj0;
+  const S ci0 = wi[1] * ai2 - wi[2] * ai1, ci1 = wi[2] * ai0 - wi[0] * ai2,
+          ci2 = wi[0] * ai1 - wi[1] * ai0;
+  f.relative_velocity =
+      Vec3<S>((vj[0] + cj0) - (vi[0] + ci0), (vj[1] + cj1) - (vi[1] + ci1), (vj[2] + cj2) - (vi[2] + ci2));
   return f;
 }
 
 template <class S>
 inline void advance_shear_displacement(Vec3<S>& u_s, const PairFrame<S>& f, const Vec3<S>& wi,
                                        const Vec3<S>& wj, S dt) {
-  const Vec3<S>& n = f.normal;
-  const S length2 = u_s.squaredNorm();
+  const S n0 = f.normal[0], n1 = f.normal[1], n2 = f.normal[2];
+  S u0 = u_s[0], u1 = u_s[1], u2 = u_s[2];
+  const S length2 = u0 * u0 + u1 * u1 + u2 * u2;
   if (length2 > S(0)) {
     // Rotate with the normal (drop the normal component) and twist with
     // the mean spin about it (first-order rotation n x t), then restore
     // the length: a rotation never changes |u_s|. Per step the direction
     // error is second order in the rotation angle, which is ~1e-8 rad in
     // quasi-static runs.
-    Vec3<S> t = u_s - u_s.dot(n) * n;
-    t += (S(0.5) * (wi + wj).dot(n) * dt) * n.cross(t);
-    const S t2 = t.squaredNorm();
-    if (t2 > S(0)) t *= std::sqrt(length2 / t2);
-    u_s = t;
+    const S un = u0 * n0 + u1 * n1 + u2 * n2;
+    S t0 = u0 - un * n0, t1 = u1 - un * n1, t2 = u2 - un * n2;
+    const S s0 = wi[0] + wj[0], s1 = wi[1] + wj[1], s2 = wi[2] + wj[2];
+    const S twist = S(0.5) * (s0 * n0 + s1 * n1 + s2 * n2) * dt;
+    const S c0 = n1 * t2 - n2 * t1, c1 = n2 * t0 - n0 * t2, c2 = n0 * t1 - n1 * t0;
+    t0 += twist * c0;
+    t1 += twist * c1;
+    t2 += twist * c2;
+    const S tt = t0 * t0 + t1 * t1 + t2 * t2;
+    if (tt > S(0)) {
+      const S scale = std::sqrt(length2 / tt);
+      t0 *= scale;
+      t1 *= scale;
+      t2 *= scale;
+    }
+    u0 = t0;
+    u1 = t1;
+    u2 = t2;
   }
   const Vec3<S>& v = f.relative_velocity;
-  u_s += (v - v.dot(n) * n) * dt;
+  const S vn = v[0] * n0 + v[1] * n1 + v[2] * n2;
+  u_s = Vec3<S>(u0 + (v[0] - vn * n0) * dt, u1 + (v[1] - vn * n1) * dt, u2 + (v[2] - vn * n2) * dt);
 }
 
 }  // namespace bdem

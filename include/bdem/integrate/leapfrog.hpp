@@ -6,10 +6,18 @@
 // non-viscous (Cundall) damping reduces each force and torque component by
 // alpha_d |F_k| against the sign of its velocity component; it is
 // frame-dependent by design and acts only on the resultant.
+//
+// Parallel over particles (core/parallel.hpp): each particle's update is
+// independent; the energy sums are taken over fixed blocks, so the report
+// is bit-identical for any thread count, and a loop too small to share
+// runs without entering OpenMP.
+#include <bdem/core/parallel.hpp>
 #include <bdem/integrate/concepts.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace bdem {
 
@@ -18,49 +26,89 @@ template <class S>
 inline S cundall(S f, S v, S alpha) {
   return v > S(0) ? f - alpha * std::abs(f) : (v < S(0) ? f + alpha * std::abs(f) : f);
 }
+
+// cundall(f, v + q / m, alpha) with q = dt f / 2, m > 0, bit for bit, but
+// without the division and without a branch on the sign of the velocity
+// (a coin toss the branch predictor loses half the time): sign(v + q/m) =
+// sign(m v + q), and the computed m v + q is off by at most
+// 2 eps (|m v| + |q|), so beyond 4 eps (|m v| + |q|) its sign is the one the
+// division gives; f - copysign(a|f|, .) is f - a|f| or exactly f + a|f|.
+// Inside the band of doubt (never in practice) the division decides.
+template <class S>
+inline S cundall_estimate(S f, S v, S q, S m, S alpha) {
+  const S mv = m * v;
+  const S a = mv + q;
+  const S doubt = S(4) * std::numeric_limits<S>::epsilon() * (std::abs(mv) + std::abs(q));
+  if (std::abs(a) <= doubt) [[unlikely]]
+    return cundall(f, v + q / m, alpha);
+  return f - std::copysign(alpha * std::abs(f), a);
+}
 }  // namespace detail
 
 template <class S = double>
 struct Leapfrog {
   using Scalar = S;
+  // StepReport::max_displacement bounds every particle's move of the step
+  // (the engine then skips the Verlet-skin scan while the sum stays small).
+  static constexpr bool reports_max_displacement = true;
+  // Below this many particles per thread the update runs on one thread.
+  static constexpr std::size_t parallel_min_particles = 1024;
 
   static StepReport<S> advance(ParticleStore<S>& p, S dt, const IntegratorSettings<S>& set) {
-    StepReport<S> report;
-    const S alpha = set.local_damping;
-    S kinetic = 0, damping = 0, gravity = 0, max_move2 = 0;
     const std::size_t n = p.size();
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static) reduction(+ : kinetic, damping, gravity) reduction(max : max_move2) if (n >= 20000)
-#endif
-    for (std::size_t i = 0; i < n; ++i) {
-      const S m = p.mass[i], I = p.inertia[i];
-      Vec3<S> f = p.force[i] + m * set.gravity;
-      Vec3<S> t = p.torque[i];
-      Vec3<S> v_old = p.velocity[i], w_old = p.spin[i];
-      if (alpha > S(0)) {
-        // Damping with the velocity estimated at t (half a step ahead).
-        for (int k = 0; k < 3; ++k) {
-          const S f0 = f[k], t0 = t[k];
-          f[k] = detail::cundall(f0, v_old[k] + S(0.5) * dt * f0 / m, alpha);
-          t[k] = detail::cundall(t0, w_old[k] + S(0.5) * dt * t0 / I, alpha);
+    const std::size_t blocks = block_count(n);
+    // Per block: kinetic, damping, gravity, max move^2.
+    std::vector<S> partial(4 * blocks, S(0));
+    const S alpha = set.local_damping;
+    Vec3<S>* const force = p.force.data();
+    Vec3<S>* const torque = p.torque.data();
+    Vec3<S>* const velocity = p.velocity.data();
+    Vec3<S>* const spin = p.spin.data();
+    Vec3<S>* const position = p.position.data();
+    const S* const mass = p.mass.data();
+    const S* const inertia = p.inertia.data();
+    for_blocks(n, team_size(n, parallel_min_particles), [&](std::size_t k, std::size_t b0, std::size_t b1) {
+      S kinetic = 0, damping = 0, gravity = 0, max_move2 = 0;
+      for (std::size_t i = b0; i < b1; ++i) {
+        const S m = mass[i], I = inertia[i];
+        Vec3<S> f = force[i] + m * set.gravity;
+        Vec3<S> t = torque[i];
+        Vec3<S> v_old = velocity[i], w_old = spin[i];
+        if (alpha > S(0)) {
+          // Damping with the velocity estimated at t (half a step ahead).
+          // (v_old + dt f / (2 m), as ((0.5 dt) f) / m, without its division.)
+          for (int c = 0; c < 3; ++c) {
+            const S f0 = f[c], t0 = t[c];
+            f[c] = detail::cundall_estimate(f0, v_old[c], S(0.5) * dt * f0, m, alpha);
+            t[c] = detail::cundall_estimate(t0, w_old[c], S(0.5) * dt * t0, I, alpha);
+          }
         }
+        const Vec3<S> v_new = v_old + (dt / m) * f;
+        const Vec3<S> w_new = w_old + (dt / I) * t;
+        const Vec3<S> v_mid = S(0.5) * (v_old + v_new), w_mid = S(0.5) * (w_old + w_new);
+        kinetic += S(0.5) * (m * v_mid.squaredNorm() + I * w_mid.squaredNorm());
+        // Work of the damping forces over the step (removed energy, >= 0).
+        damping += ((force[i] + m * set.gravity - f).dot(v_mid) + (torque[i] - t).dot(w_mid)) * dt;
+        gravity += (m * set.gravity).dot(v_mid) * dt;
+        velocity[i] = v_new;
+        spin[i] = w_new;
+        const Vec3<S> move = dt * v_new;
+        position[i] += move;
+        max_move2 = std::max(max_move2, move.squaredNorm());
       }
-      const Vec3<S> v_new = v_old + (dt / m) * f;
-      const Vec3<S> w_new = w_old + (dt / I) * t;
-      const Vec3<S> v_mid = S(0.5) * (v_old + v_new), w_mid = S(0.5) * (w_old + w_new);
-      kinetic += S(0.5) * (m * v_mid.squaredNorm() + I * w_mid.squaredNorm());
-      // Work of the damping forces over the step (removed energy, >= 0).
-      damping += ((p.force[i] + m * set.gravity - f).dot(v_mid) + (p.torque[i] - t).dot(w_mid)) * dt;
-      gravity += (m * set.gravity).dot(v_mid) * dt;
-      p.velocity[i] = v_new;
-      p.spin[i] = w_new;
-      const Vec3<S> move = dt * v_new;
-      p.position[i] += move;
-      max_move2 = std::max(max_move2, move.squaredNorm());
+      partial[4 * k] = kinetic;
+      partial[4 * k + 1] = damping;
+      partial[4 * k + 2] = gravity;
+      partial[4 * k + 3] = max_move2;
+    });
+    StepReport<S> report;
+    S max_move2 = 0;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      report.kinetic_energy += partial[4 * k];
+      report.damping_work += partial[4 * k + 1];
+      report.gravity_work += partial[4 * k + 2];
+      max_move2 = std::max(max_move2, partial[4 * k + 3]);
     }
-    report.kinetic_energy = kinetic;
-    report.damping_work = damping;
-    report.gravity_work = gravity;
     report.max_displacement = std::sqrt(max_move2);
     return report;
   }

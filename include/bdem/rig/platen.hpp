@@ -5,11 +5,15 @@
 // curve and the failure mode). The platen moves at a prescribed velocity;
 // it records the force it exerts, the work it does on the sample and the
 // elastic energy of its contacts. Each particle's shear displacement on
-// the platen is kept while it touches and reset when it leaves.
+// the platen is kept while it touches and reset when it leaves. The scan
+// over the particles runs on a team for large samples (core/parallel.hpp).
 #include <bdem/core/pair_kinematics.hpp>
+#include <bdem/core/parallel.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/laws/concepts.hpp>
 
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace bdem {
@@ -39,17 +43,82 @@ public:
   // done on the sample and the energy dissipated by sliding over `dt`
   // (platen displacement of this step: velocity * dt).
   std::pair<S, S> apply(ParticleStore<S>& p, S dt) {
-    if (shear_.size() != p.size()) shear_.assign(p.size(), Vec3<S>::Zero());
+    if (shear_.size() != p.size()) {
+      shear_.assign(p.size(), Vec3<S>::Zero());
+      touching_flag_.assign(p.size(), 0);
+    }
+    // Fixed blocks (a sample below `block` particles is one block, summed in
+    // particle order); block sums added in order: the same result on any
+    // number of threads.
+    const std::size_t n = p.size(), blocks = block_count(n, block);
+    partial_.assign(5 * blocks, S(0));
+    for_blocks(
+        n, team_size(n, parallel_min_particles),
+        [&](std::size_t k, std::size_t k0, std::size_t k1) { apply_block(p, dt, k0, k1, &partial_[5 * k]); },
+        block);
+    S force = 0, stored = 0, slip = 0, work = 0;
+    std::size_t touching = 0;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      force += partial_[5 * k];
+      stored += partial_[5 * k + 1];
+      slip += partial_[5 * k + 2];
+      work += partial_[5 * k + 3];
+      touching += std::size_t(partial_[5 * k + 4]);
+    }
+    force_ = force;
+    stored_ = stored;
+    touching_ = touching;
+    return {work, slip};
+  }
+
+  // Normal stiffness the platen adds to each touching particle (time step).
+  void add_stiffness(const ParticleStore<S>& p, std::vector<S>& k) const {
+    for (std::size_t q = 0; q < p.size(); ++q) {
+      const S gap = S(facing_) * (p.position[q].z() - z_) - p.radius[q];
+      // Particles about to touch count too: a load step must not outrun them.
+      const S overlap = std::max(-gap, S(1e-3) * p.radius[q]);
+      if (gap < p.radius[q]) k[q] += Law::normal_stiffness(params_, {overlap, p.radius[q], S(0), p.mass[q]});
+    }
+  }
+
+  void advance(S dt) { z_ += velocity_ * dt; }
+
+  // Follows a particle reordering (new index k = old order[k]).
+  void permute(const std::vector<Index>& order) {
+    if (shear_.size() != order.size()) return;  // not applied yet
+    auto s = shear_;
+    auto t = touching_flag_;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      shear_[k] = s[order[k]];
+      touching_flag_[k] = t[order[k]];
+    }
+  }
+
+private:
+  static constexpr std::size_t block = 65536;
+  static constexpr std::size_t parallel_min_particles = 32768;
+
+  // Particles [k0, k1): forces, and into out: force, stored, slip, work, touching.
+  void apply_block(ParticleStore<S>& p, S dt, std::size_t k0, std::size_t k1, S* out) {
     const Vec3<S> n(0, 0, S(facing_));  // from the platen into the sample
     const Vec3<S> wall_velocity(0, 0, velocity_);
     S force = 0, stored = 0, slip = 0, work = 0;
     std::size_t touching = 0;
-    for (std::size_t k = 0; k < p.size(); ++k) {
-      const S gap = S(facing_) * (p.position[k].z() - z_) - p.radius[k];
+    // Most particles are far from the platen: the scan reads z and r only
+    // and writes nothing for them (a shear displacement is reset once, when
+    // its particle leaves).
+    const Vec3<S>* const x = p.position.data();
+    const S* const radius = p.radius.data();
+    for (std::size_t k = k0; k < k1; ++k) {
+      const S gap = S(facing_) * (x[k].z() - z_) - radius[k];
       if (gap >= S(0)) {
-        shear_[k].setZero();
+        if (touching_flag_[k]) [[unlikely]] {
+          shear_[k].setZero();
+          touching_flag_[k] = 0;
+        }
         continue;
       }
+      touching_flag_[k] = 1;
       const S overlap = -gap;
       const Vec3<S> arm = -(p.radius[k] - S(0.5) * overlap) * n;  // contact point - centre
       PairFrame<S> f;
@@ -70,25 +139,13 @@ public:
       work += fk.dot(wall_velocity) * dt;
       ++touching;
     }
-    force_ = force;
-    stored_ = stored;
-    touching_ = touching;
-    return {work, slip};
+    out[0] = force;
+    out[1] = stored;
+    out[2] = slip;
+    out[3] = work;
+    out[4] = S(touching);
   }
 
-  // Normal stiffness the platen adds to each touching particle (time step).
-  void add_stiffness(const ParticleStore<S>& p, std::vector<S>& k) const {
-    for (std::size_t q = 0; q < p.size(); ++q) {
-      const S gap = S(facing_) * (p.position[q].z() - z_) - p.radius[q];
-      // Particles about to touch count too: a load step must not outrun them.
-      const S overlap = std::max(-gap, S(1e-3) * p.radius[q]);
-      if (gap < p.radius[q]) k[q] += Law::normal_stiffness(params_, {overlap, p.radius[q], S(0), p.mass[q]});
-    }
-  }
-
-  void advance(S dt) { z_ += velocity_ * dt; }
-
-private:
   S z_;
   int facing_;
   typename Law::Params params_;
@@ -96,6 +153,8 @@ private:
   S force_ = S(0), stored_ = S(0);
   std::size_t touching_ = 0;
   std::vector<Vec3<S>> shear_;
+  std::vector<std::uint8_t> touching_flag_;  // touching at the last apply
+  std::vector<S> partial_;
 };
 
 }  // namespace bdem

@@ -1,0 +1,251 @@
+// The engine's parallel loops (docs/PERFORMANCE.md):
+//  * a bonded concrete cylinder crushed fast (bonds break, contacts form)
+//    gives bit-identical particle states, energies, crack records and
+//    contacts on 1 thread (scatter), 1 thread (two-pass gather) and
+//    2 threads (gather on a team), and the same again on a second 2-thread
+//    run;
+//  * the platen's parallel scan gives bit-identical forces and sums;
+//  * reordering the particles along a space-filling curve changes nothing
+//    but round-off, keeps contact history, and refuses boundaries that
+//    cannot follow it.
+#include "check.hpp"
+
+#include <bdem/concrete.hpp>
+#include <bdem/packing/generator.hpp>
+#include <bdem/rig/compression_rig.hpp>
+
+#include <cstring>
+#include <map>
+#include <random>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+using namespace bdem;
+using Sim = ConcreteSimulation;
+
+namespace {
+
+void set_threads(int t) {
+#ifdef _OPENMP
+  omp_set_num_threads(t);
+#else
+  (void)t;
+#endif
+}
+
+const Packing<double>& sample() {
+  static const Packing<double> p = [] {
+    auto s = default_packing_settings<double>();
+    s.domain = DomainSpec<double>::cylinder(0.03, 0.06);  // ~1.4k particles, ~6k bonds
+    return generate_packing(s);
+  }();
+  return p;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+struct Outcome {
+  ParticleStore<double> particles;
+  EnergyLedger<double> energy;
+  std::vector<BrokenBond<double>> broken;
+  std::vector<Index> contact_i, contact_j;
+  std::vector<std::uint8_t> touching;
+  Vec3Column<double> contact_shear;
+  double stress = 0;
+  std::size_t active = 0;
+};
+
+Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps) {
+  set_threads(threads);
+  const ConcreteParameters model;
+  SimulationSettings<double> ss;
+  ss.local_damping = 0.3;
+  ss.force_scheme = scheme;
+  Sim sim(concrete_particles(sample(), model), make_concrete_table(model), ss);
+  sim.create_bonds(model.bonding);
+  RigSettings<double> rs;
+  rs.strain_rate = 60;  // fast: the sample cracks within a few thousand steps
+  CompressionRig<Sim> rig(sim, Protocol::monotonic(0.02), rs, model.platen);
+  sim.run(steps);
+  Outcome o;
+  o.particles = sim.particles();
+  o.energy = sim.energy();
+  o.broken = sim.bonds().broken;
+  o.contact_i = sim.contacts().i;
+  o.contact_j = sim.contacts().j;
+  o.touching = sim.contacts().touching;
+  o.contact_shear = sim.contacts().shear_displacement;
+  o.stress = rig.stress();
+  o.active = sim.active_contacts();
+  set_threads(1);
+  return o;
+}
+
+bool same(const Outcome& a, const Outcome& b) {
+  const auto& p = a.particles;
+  const auto& q = b.particles;
+  bool ok = same_bits(p.position, q.position) && same_bits(p.velocity, q.velocity) &&
+            same_bits(p.spin, q.spin) && same_bits(p.force, q.force) && same_bits(p.torque, q.torque);
+  ok = ok && std::memcmp(&a.energy, &b.energy, sizeof a.energy) == 0;
+  ok = ok && a.broken.size() == b.broken.size();
+  for (std::size_t k = 0; ok && k < a.broken.size(); ++k)
+    ok = a.broken[k].id == b.broken[k].id && a.broken[k].step == b.broken[k].step &&
+         a.broken[k].mode == b.broken[k].mode && a.broken[k].normal_strain == b.broken[k].normal_strain;
+  ok = ok && a.contact_i == b.contact_i && a.contact_j == b.contact_j && a.touching == b.touching &&
+       same_bits(a.contact_shear, b.contact_shear);
+  return ok && a.stress == b.stress;
+}
+
+void thread_count_independence() {
+  const std::uint64_t steps = 2500;
+  const Outcome direct = crush(1, ForceScheme::direct, steps);
+  const Outcome gather1 = crush(1, ForceScheme::gather, steps);
+  const Outcome team = crush(2, ForceScheme::automatic, steps);
+  const Outcome again = crush(2, ForceScheme::automatic, steps);
+  std::printf("crushed sample: %zu particles, %zu bonds broken, %zu contacts touching, stress %.6g Pa\n",
+              direct.particles.size(), direct.broken.size(), direct.active, direct.stress);
+  CHECK(direct.broken.size() > 50);  // the breakage path ran
+  CHECK(direct.active > 0);          // and the contact path
+  CHECK(same(direct, gather1));
+  CHECK(same(direct, team));
+  CHECK(same(team, again));
+}
+
+// The platen on a large random set: its blocks run on a team.
+void platen_scan() {
+  using Law = LinearContact<double>;
+  ParticleStore<double> p;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 150000; ++k)
+    p.add({u(rng), u(rng), 0.02 * u(rng)}, 1e-3 * (1 + u(rng)), 2400, 0);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    p.velocity[k] = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+    p.spin[k] = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+  }
+  auto run = [&](int threads) {
+    set_threads(threads);
+    ParticleStore<double> q = p;
+    Platen<Law> platen(0.001, +1, {30e9, 0.3, 0.2});
+    platen.set_velocity(1e-3);
+    std::pair<double, double> ws{};
+    for (int s = 0; s < 5; ++s) {
+      q.clear_forces();
+      ws = platen.apply(q, 1e-7);
+      platen.advance(1e-7);
+    }
+    set_threads(1);
+    return std::tuple{q, ws, platen.force(), platen.stored_energy(), platen.touching()};
+  };
+  const auto [q1, w1, f1, e1, n1] = run(1);
+  const auto [q2, w2, f2, e2, n2] = run(2);
+  std::printf("platen scan: %zu touching, force %.6g N\n", n1, f1);
+  CHECK(n1 > 1000);
+  CHECK(same_bits(q1.force, q2.force) && same_bits(q1.torque, q2.torque));
+  CHECK(f1 == f2 && e1 == e2 && n1 == n2 && w1 == w2);
+}
+
+// Reordering at set-up: the same physics up to round-off.
+void reorder_invariance() {
+  const ConcreteParameters model;
+  SimulationSettings<double> ss;
+  ss.local_damping = 0.3;
+  auto make = [&] {
+    auto sim = std::make_unique<Sim>(concrete_particles(sample(), model), make_concrete_table(model), ss);
+    sim->create_bonds(model.bonding);
+    return sim;
+  };
+  auto plain = make(), sorted = make();
+  const auto x0 = plain->particles().position;
+  // (The generator's order is a Morton order of the placement positions:
+  // the Hilbert order of the final positions differs.)
+  const auto order = sorted->reorder_particles(SpaceFillingCurve::hilbert);
+  bool moved = false;
+  for (std::size_t k = 0; k < order.size(); ++k) moved = moved || order[k] != k;
+  CHECK(moved);
+  CHECK(sorted->particle_ids() == order);
+  CHECK(sorted->bonds().size() == plain->bonds().size());
+  for (std::size_t b = 1; b < sorted->bonds().size(); ++b)
+    CHECK(sorted->bonds().i[b - 1] <= sorted->bonds().i[b]);
+  RigSettings<double> rs;
+  rs.strain_rate = 5;
+  CompressionRig<Sim> rig_a(*plain, Protocol::monotonic(0.02), rs, model.platen);
+  CompressionRig<Sim> rig_b(*sorted, Protocol::monotonic(0.02), rs, model.platen);
+  plain->run(1500);
+  sorted->run(1500);
+  double worst = 0, scale = 0;
+  const auto& ids = sorted->particle_ids();
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const auto& a = plain->particles().position[ids[k]];
+    worst = std::max(worst, (a - sorted->particles().position[k]).norm());
+    scale = std::max(scale, (a - x0[ids[k]]).norm());
+  }
+  std::printf("reorder at set-up: stress %.12g vs %.12g Pa, largest position difference %.3g m "
+              "(displacement scale %.3g m)\n",
+              rig_a.stress(), rig_b.stress(), worst, scale);
+  CHECK_REL(rig_b.stress(), rig_a.stress(), 1e-9);
+  CHECK(scale > 0);
+  CHECK(worst < 1e-9 * scale);
+  // A boundary that keeps particle indices cannot follow a reorder.
+  CHECK_THROWS_WITH(sorted->reorder_particles(), "reorder handler");
+}
+
+// Reordering mid-run keeps each contact's history (by original pair).
+void reorder_keeps_contacts() {
+  const ConcreteParameters model;
+  SimulationSettings<double> ss;
+  ss.local_damping = 0.3;
+  // No bonds: a loose packing pressed by strong gravity onto a floor at z = 0.
+  ss.gravity = {0, 0, -2000};
+  Sim loose(concrete_particles(sample(), model), make_concrete_table(model), ss);
+  loose.add_boundary(Sim::Boundary{[](Sim& s) {
+                                     auto& p = s.particles();
+                                     for (std::size_t k = 0; k < p.size(); ++k)
+                                       if (p.position[k].z() < p.radius[k])
+                                         p.force[k].z() += 1e9 * (p.radius[k] - p.position[k].z());
+                                   },
+                                   [](const Sim& s, std::vector<double>& k) {
+                                     for (std::size_t q = 0; q < s.particles().size(); ++q) k[q] += 1e9;
+                                   },
+                                   [](Sim&, const std::vector<Index>&) {}});
+  loose.run(4000);
+  auto history = [&](const Sim& s) {
+    std::map<std::pair<Index, Index>, Vec3<double>> h;
+    const auto& ids = s.particle_ids();
+    const auto& c = s.contacts();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      if (!c.touching[k]) continue;
+      Index a = ids[c.i[k]], b = ids[c.j[k]];
+      Vec3<double> u = c.shear_displacement[k];
+      if (a > b) {
+        std::swap(a, b);
+        u = -u;
+      }
+      h[{a, b}] = u;
+    }
+    return h;
+  };
+  const auto before = history(loose);
+  loose.reorder_particles(SpaceFillingCurve::morton);
+  const auto after = history(loose);
+  std::printf("reorder mid-run: %zu touching contacts before, %zu after\n", before.size(), after.size());
+  CHECK(before.size() > 20);
+  CHECK(before == after);
+  loose.run(10);  // and it runs on
+  CHECK(loose.active_contacts() > 0);
+}
+
+}  // namespace
+
+int main() {
+  thread_count_independence();
+  platen_scan();
+  reorder_invariance();
+  reorder_keeps_contacts();
+  return check::report("parallel_engine");
+}
