@@ -18,3 +18,10 @@ foreach(src IN LISTS BDEM_BENCH_SOURCES)
     target_link_libraries(${name} PRIVATE benchmark::benchmark)
   endif()
 endforeach()
+
+# The YADE comparison driver (docs/PEERS.md), built only when asked:
+# cmake -DBDEM_BUILD_PEERS=ON, target bdem_cpm_compression.
+option(BDEM_BUILD_PEERS "Build the YADE comparison driver (benchmarks/peers)" OFF)
+if(BDEM_BUILD_PEERS)
+  add_subdirectory(peers)
+endif()
