@@ -10,10 +10,12 @@
 //
 // Lengths in m (SI), as in the file. A parameter file holds the same
 // options, one per line without the leading "--" ("diameter 50e-3"), '#'
-// starting a comment; options after --params override it. Prints counts
-// per phase, the aggregate volume fraction, the solid fraction, the sieve
-// curve achieved against the target, the bonds per phase pair (MM, ITZ),
-// the mean coordination per phase and the time taken.
+// starting a comment (files it names are relative to its folder); options
+// apply in order, so those after --params override it, and --preset resets
+// the mix to the preset. Prints counts per phase, the aggregate volume
+// fraction, the solid fraction, the sieve curve achieved against the
+// target, the bonds per phase pair (MM, ITZ), the mean coordination per
+// phase and the time taken.
 #include <bdem/io/packing_text.hpp>
 #include <bdem/packing/bonding.hpp>
 #include <bdem/packing/generator.hpp>
@@ -23,6 +25,7 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -75,7 +78,8 @@ void usage() {
       "  --lambda-b L               bond radius / smaller radius (1)\n"
       "  --no-bonds                 skip bonding (statistics without bonds)\n"
       "  --placement-fraction F --growth-rate G --growth-overlap O --relaxation-step B\n"
-      "  --relaxation-momentum M --verlet-skin K --max-iterations N   densification knobs\n");
+      "  --relaxation-momentum M --verlet-skin K --max-iterations N --stall-iterations N\n"
+      "                             densification knobs (docs/PACKING.md)\n");
 }
 
 double to_number(const std::string& option, const std::string& text) {
@@ -120,6 +124,12 @@ bdem::GradingCurve<double> read_grading(const std::string& path) {
 void apply(Options& o, const std::string& name, const std::vector<std::string>& values);
 
 void read_params(Options& o, const std::string& path) {
+  static int depth = 0;  // a file naming itself (or a cycle) would never end
+  if (depth >= 8) throw bdem::Error(path + ": parameter files nested more than 8 deep");
+  struct Guard {
+    Guard() { ++depth; }
+    ~Guard() { --depth; }
+  } guard;
   std::ifstream in(path);
   if (!in) throw bdem::Error(path + ": cannot open the parameter file");
   std::string line;
@@ -133,6 +143,10 @@ void read_params(Options& o, const std::string& path) {
     if (!(ls >> name)) continue;
     std::vector<std::string> values;
     while (ls >> v) values.push_back(v);
+    // Files named in a parameter file are relative to its folder.
+    if ((name == "params" || name == "grading") && values.size() == 1 &&
+        std::filesystem::path(values[0]).is_relative())
+      values[0] = (std::filesystem::path(path).parent_path() / values[0]).string();
     try {
       apply(o, name, values);
     } catch (const bdem::Error& e) {
@@ -189,6 +203,7 @@ void apply(Options& o, const std::string& name, const std::vector<std::string>& 
   else if (name == "relaxation-momentum") d.momentum = num();
   else if (name == "verlet-skin") d.skin = num();
   else if (name == "max-iterations") d.max_iterations = std::size_t(to_count(name, one()));
+  else if (name == "stall-iterations") d.stall_iterations = std::size_t(to_count(name, one()));
   else throw bdem::Error("unknown option '--" + name + "' (see --help)");
 }
 

@@ -109,9 +109,10 @@ int main() {
     s.mortar = {0.8e-3, 0.85e-3};
     s.solid_fraction = 0.70;
     s.densify.max_iterations = 40000;
+    s.densify.stall_iterations = 1000;
     CHECK_THROWS_WITH(bdem::generate_packing(s), "packing densification",
                       "jams below the target solid fraction 0.7", "the radii reached",
-                      "(solid fraction 0.");
+                      "lower the solid fraction");
   }
 
   // Settings from a header that lacks them.

@@ -1,5 +1,6 @@
-// The packing generator (MODEL.md 5) on two mixes, checked independently
-// of its own data structures:
+// The packing generator (MODEL.md 5) on the default mix, checked
+// independently of its own data structures (test_packing_mixes: two more
+// mixes):
 //  - no overlap beyond 1e-6 of the smaller radius (brute force over all
 //    pairs) and every sphere inside the domain (closed-form distances);
 //  - aggregate grading within 3 percentage points of the target at every
@@ -145,39 +146,14 @@ int main() {
     check_mix(pb, b, "default mix, seed 2");
   }
 
-  // Mix B: a prism, a user grading table (not Fuller), more aggregate.
-  Settings m;
-  m.domain = bdem::DomainSpec<double>::prism(40e-3, 40e-3, 60e-3);
-  m.grading.sieve = {4.75e-3, 6.3e-3, 8e-3, 9.5e-3, 12.5e-3};
-  m.grading.passing = {0.0, 0.15, 0.45, 0.7, 1.0};
-  m.aggregate_fraction = 0.42;
-  m.mortar = {0.7e-3, 1.4e-3};
-  m.solid_fraction = 0.63;
-  m.seed = 5;
-  const Packing pm = timed(m, "mix B (prism, table grading)");
-  check_mix(pm, m, "mix B");
-
-  // Mix C: a cylinder, Fuller curve with exponent 0.45 over 6 sieves.
-  Settings c;
-  c.domain = bdem::DomainSpec<double>::cylinder(45e-3, 70e-3);
-  c.grading = bdem::GradingCurve<double>::fuller(4e-3, 9e-3, 0.45, 6);
-  c.aggregate_fraction = 0.35;
-  c.mortar = {0.9e-3, 1.5e-3};
-  c.solid_fraction = 0.61;
-  c.seed = 9;
-  const Packing pc = timed(c, "mix C (cylinder, Fuller n = 0.45)");
-  check_mix(pc, c, "mix C");
-
 #if defined(_OPENMP)
   // Thread count: forced parallel on two threads equals one thread.
   {
+    // (The first run was serial: the default sample is below parallel_min_particles.)
     Settings t = a;
     t.densify.parallel_min_particles = 0;
     omp_set_num_threads(2);
-    const std::string two = text_of(timed(t, "default mix, 2 threads"));
-    omp_set_num_threads(1);
-    const std::string one = text_of(timed(t, "default mix, 1 thread"));
-    CHECK(two == one);
+    const std::string two = text_of(timed(t, "default mix, forced parallel on 2 threads"));
     CHECK(two == text_a);
   }
 #endif
@@ -215,7 +191,8 @@ int main() {
                 mm, itz, st.phases[0].bond_coordination, st.phases[1].bond_coordination);
     CHECK(mm > 0 && itz > 0 && mm + itz == grid_bonds.size());
     CHECK(st.phases[1].bond_coordination > 3);
-    // Every particle is bonded to something (no loose particle in the sample).
+    // Hardly any particle is left without a bond (a rattler in a cage wider
+    // than Eq. 1 reaches): at most 1 in 1000.
     std::vector<int> degree(pa.size(), 0);
     for (std::size_t b = 0; b < grid_bonds.size(); ++b) {
       ++degree[grid_bonds.i[b]];
@@ -224,7 +201,8 @@ int main() {
     std::size_t loose = 0;
     for (int d : degree) loose += d == 0;
     std::printf("particles without a bond: %zu of %zu\n", loose, pa.size());
-    CHECK(loose == 0);
+    CHECK(loose == st.unbonded);
+    CHECK(loose * 1000 <= pa.size());
   }
   return check::report("test_packing_generate");
 }

@@ -54,12 +54,15 @@ template <class S = double>
 struct DensificationSettings {
   S placement_fraction = S(0.30);  // solid fraction at which particles are placed
   S growth_rate = S(2e-3);         // relative radius growth per iteration
-  S growth_overlap = S(0.05);      // grow only while max overlap / smaller radius < this
+  S growth_overlap = S(0.1);      // grow only while max overlap / smaller radius < this
   S step = S(0.3);                 // fraction of the mass-weighted overlap moved per iteration
-  S momentum = S(0.9);             // heavy-ball momentum in [0, 1)
-  S skin = S(0.4);                 // Verlet skin, in units of the smallest (scaled) radius
+  S momentum = S(0.95);             // heavy-ball momentum in [0, 1)
+  S skin = S(1.0);                 // Verlet skin / smallest (scaled) radius (speed only)
   S final_overshoot = S(1e-4);     // see step 4 of the file comment
   std::size_t max_iterations = 200000;
+  // Jammed when the radii grow by less than 1e-4 (or, at full size, the
+  // largest overlap does not halve) over this many iterations.
+  std::size_t stall_iterations = 10000;
   std::size_t placement_attempts = 100000;  // per particle
   // Relaxation loops run in parallel (OpenMP) from this many particles on;
   // below, the barriers of a parallel loop on a busy machine cost more than
@@ -84,6 +87,7 @@ struct DensificationSettings {
     require(std::isfinite(final_overshoot) && final_overshoot > S(0) && final_overshoot <= S(0.01),
             "densify final_overshoot", final_overshoot, "must lie in (0, 0.01]");
     require(max_iterations > 0, "densify max_iterations", max_iterations, "must be > 0");
+    require(stall_iterations >= 100, "densify stall_iterations", stall_iterations, "must be >= 100");
     require(placement_attempts > 0, "densify placement_attempts", placement_attempts, "must be > 0");
   }
 };
@@ -206,6 +210,7 @@ std::vector<std::pair<std::string, std::string>> packing_settings_to_header(
       {"final_overshoot", format_number(double(d.final_overshoot))},
       {"max_iterations", std::to_string(d.max_iterations)},
       {"placement_attempts", std::to_string(d.placement_attempts)},
+      {"stall_iterations", std::to_string(d.stall_iterations)},
   };
 }
 
@@ -250,6 +255,7 @@ PackingSettings<S> packing_settings_from_header(const Packing<S>& p) {
   d.final_overshoot = number("final_overshoot");
   d.max_iterations = count("max_iterations");
   d.placement_attempts = count("placement_attempts");
+  d.stall_iterations = count("stall_iterations");
   s.validate();
   return s;
 }
@@ -368,7 +374,7 @@ Packing<S> generate_packing(const PackingSettings<S>& settings, PackingReport<S>
   bool rebuild = true;
   std::size_t iteration = 0, builds = 0;
   S worst = S(0);
-  constexpr std::size_t stall_window = 10000;
+  const std::size_t stall_window = ds.stall_iterations;
   [[maybe_unused]] const bool parallel = n >= ds.parallel_min_particles;
   S s_window = s;
   S window_worst = std::numeric_limits<S>::max(), previous_window_worst = window_worst;
@@ -449,10 +455,13 @@ Packing<S> generate_packing(const PackingSettings<S>& settings, PackingReport<S>
           short_number(double(settings.solid_fraction)), ": after ", iteration, " iterations",
           stalled ? " (no progress over the last " : " (the limit densify.max_iterations",
           stalled ? std::to_string(stall_window) + " iterations)" : std::string(")"),
-          " the radii reached ", short_number(double(s / s_final)), " of their size (solid fraction ",
-          short_number(double(reached)), ") with overlaps up to ", short_number(double(worst)),
-          " of the smaller radius; lower the solid fraction, widen the size ranges or raise "
-          "densify.max_iterations"));
+          s >= s_final ? " the radii reached their full size, but overlaps stay up to "
+                       : " the radii reached only ",
+          s >= s_final ? short_number(double(worst)) + " of the smaller radius"
+                       : short_number(double(s / s_final)) + " of their size (solid fraction " +
+                             short_number(double(reached)) + ", overlaps up to " +
+                             short_number(double(worst)) + " of the smaller radius)",
+          "; lower the solid fraction, widen the size ranges or raise densify.max_iterations"));
     }
     S moved2 = S(0);
 #if defined(_OPENMP)

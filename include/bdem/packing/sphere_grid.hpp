@@ -188,9 +188,9 @@ public:
     for (auto& L : levels_) std::vector<Index>().swap(L.fill);
   }
 
-  // Calls f(j) for every j in range of particle i that i "owns": j on the
-  // same level with j > i, or j on a larger level. Every pair is visited
-  // exactly once over all i.
+  // Calls f(j) for every j in range of particle i that i "owns": j on a
+  // larger level, or on the same level in a later cell or later in the same
+  // cell. Every pair is visited exactly once over all i.
   template <class F>
   void for_each_owned(Index i, F&& f) const {
     const Vec3<S>& xi = x_[i];
@@ -208,16 +208,29 @@ public:
         a[k] = L.layout.coord(xi[k] - reach, k);
         e[k] = L.layout.coord(xi[k] + reach, k);
       }
-      for (std::int64_t z = a[2]; z <= e[2]; ++z)
-        for (std::int64_t y = a[1]; y <= e[1]; ++y) {
+      // On its own level a particle scans only the cells after its own (in
+      // storage order) and, in its own cell, the particles after it: every
+      // pair of the level is met once, from its first cell (the box around
+      // either particle holds the other).
+      const std::int64_t own[3] = {L.layout.coord(xi[0], 0), L.layout.coord(xi[1], 1),
+                                   L.layout.coord(xi[2], 2)};
+      const std::int64_t z0 = same ? own[2] : a[2];
+      for (std::int64_t z = z0; z <= e[2]; ++z) {
+        const std::int64_t y0 = same && z == own[2] ? own[1] : a[1];
+        for (std::int64_t y = y0; y <= e[1]; ++y) {
+          const bool own_row = same && z == own[2] && y == own[1];
+          const std::int64_t x0 = own_row ? own[0] : a[0];
           const std::size_t row = L.layout.index(0, y, z);
-          const Entry* first = L.entries.data() + L.start[row + std::size_t(a[0])];
+          const Entry* first = L.entries.data() + L.start[row + std::size_t(x0)];
           const Entry* last = L.entries.data() + L.start[row + std::size_t(e[0]) + 1];
-          for (const Entry* q = first; q != last; ++q) {
-            if (same && q->id <= i) continue;
-            if (within_range(xi, q->x, ri, q->r, scale_, margin_)) f(q->id);
+          if (own_row) {  // own cell: only the particles after i (index order in a cell)
+            const Entry* own_end = L.entries.data() + L.start[row + std::size_t(x0) + 1];
+            while (first != own_end && first->id <= i) ++first;
           }
+          for (const Entry* q = first; q != last; ++q)
+            if (within_range(xi, q->x, ri, q->r, scale_, margin_)) f(q->id);
         }
+      }
     }
   }
 

@@ -18,6 +18,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace bdem {
@@ -60,15 +61,16 @@ struct PackingStatistics {
   S contact_gap = S(0);              // gap / smaller radius counted as contact
   std::vector<BondCount<S>> bonds;   // after add_bond_statistics
   std::size_t bond_total = 0;
+  std::size_t unbonded = 0;          // particles with no bond (rattlers)
 };
 
 // Geometry statistics. `grading`: the target curve of the phase named
 // `graded_phase` (default: the curve in the packing's header, if any).
 template <class S>
 PackingStatistics<S> packing_statistics(const Packing<S>& packing,
-                                        const GradingCurve<S>* grading = nullptr,
+                                        const std::type_identity_t<GradingCurve<S>>* grading = nullptr,
                                         const std::string& graded_phase = "aggregate",
-                                        S contact_gap = S(1e-3)) {
+                                        std::type_identity_t<S> contact_gap = S(1e-2)) {
   const auto domain = make_domain(packing.domain);
   PackingStatistics<S> st;
   st.particles = packing.size();
@@ -174,6 +176,7 @@ void add_bond_statistics(PackingStatistics<S>& st, const Packing<S>& packing,
     ++per_particle.at(bonds.j[b]);
   }
   st.bond_total = bonds.size();
+  st.unbonded = std::size_t(std::count(per_particle.begin(), per_particle.end(), std::size_t(0)));
   for (auto& ph : st.phases) ph.bond_coordination = S(0);
   for (std::size_t p = 0; p < packing.size(); ++p)
     st.phases[packing.phase[p]].bond_coordination += S(per_particle[p]);
@@ -233,7 +236,8 @@ void print_packing_statistics(std::ostream& out, const PackingStatistics<S>& st)
     out << "\n";
   }
   if (!st.bonds.empty()) {
-    std::snprintf(line, sizeof line, "bonds: %zu\n", st.bond_total);
+    std::snprintf(line, sizeof line, "bonds: %zu (particles without a bond: %zu)\n",
+                  st.bond_total, st.unbonded);
     out << line;
     for (const auto& b : st.bonds) {
       if (b.count == 0) continue;
