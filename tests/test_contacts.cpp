@@ -91,6 +91,55 @@ static void bond_excludes_contact() {
   CHECK(sim.particles().force[1].norm() == 0.0);
 }
 
+// A bond that fails (in shear) once compressed beyond 1e-4: a crushed bond.
+struct CrushingBond : LinearElasticBond<double> {
+  static BondStress<double> respond(const Params& p, State& st, BondStrain<double>& e) {
+    auto out = LinearElasticBond<double>::respond(p, st, e);
+    if (e.normal < -1e-4) out = {0, Vec::Zero(), 1, BondFailure::shear};
+    return out;
+  }
+};
+struct CrushingModel : fixtures::ElasticModel {
+  using BondLaw = CrushingBond;
+};
+
+// A bond crushed to an overlap, then broken: the contact that replaces it
+// pushes only for further approach (reference overlap), so no force jump
+// and no energy from nothing.
+static void crushed_bond_becomes_contact() {
+  const double r = 1e-3;
+  ParticleStore<double> p;
+  p.add(Vec(0, 0, 0), r, 2400, 0);
+  p.add(Vec(2 * r, 0, 0), r, 2400, 0);
+  p.velocity[0] = Vec(0.2, 0, 0);
+  p.velocity[1] = Vec(-0.2, 0, 0);
+  bdem::PhaseTable<CrushingBond::Params, LinearContact<double>::Params> table({"mortar"});
+  table.set_bond(0, 0, {1e9, 0.3});
+  table.set_contact_all({1e9, 0.5, 0.5});
+  Simulation<CrushingModel> sim(p, table);
+  CHECK(sim.create_bonds({0.1, 1.0}) == 1);
+  sim.set_time_step(0.05 * sim.critical_time_step());
+  double first_force = -1, overlap_at_break = 0;
+  for (int s = 0; s < 200000 && sim.bonds().size() == 1; ++s) sim.step();
+  CHECK(sim.bonds().size() == 0);
+  const auto& q = sim.particles();
+  overlap_at_break = 2 * r - (q.position[1] - q.position[0]).norm();
+  sim.step();
+  first_force = std::abs(sim.particles().force[1].x());
+  const double kn = 2 * 1e9 * 0.5 * r;
+  std::printf("crushed bond: overlap at break %.3g m; first contact force %.3g N (k delta would be %.3g N)\n",
+              overlap_at_break, first_force, kn * overlap_at_break);
+  CHECK(overlap_at_break > 1e-4 * r);
+  // The force reflects only the approach since the break (one or two steps).
+  CHECK(first_force < 0.3 * kn * overlap_at_break);
+  const auto& e = sim.energy();
+  const double books = e.kinetic + e.bond_work + e.contact_stored + e.damping_dissipated + e.friction_dissipated;
+  const double initial = 0.5 * 2 * p.mass[0] * 0.04;
+  std::printf("energy: initial kinetic %.6g J, now accounted %.6g J\n", initial, books);
+  // Springing the crushed overlap back would add ~10 % of the initial energy.
+  CHECK_REL(books, initial, 0.01);
+}
+
 static void hertz_closed_form() {
   using H = HertzMindlinContact<double>;
   const H::Params params{70e9, 0.25, 0.4};
@@ -116,6 +165,7 @@ int main() {
   appear_and_disappear();
   friction_limit();
   bond_excludes_contact();
+  crushed_bond_becomes_contact();
   hertz_closed_form();
   return check::report("contacts");
 }

@@ -4,7 +4,11 @@
 // in the neighbour search's row order (i ascending, then j ascending).
 // A candidate is a contact while it overlaps and the pair has no intact
 // bond; its shear displacement survives rebuilds and is reset when the
-// pair separates (the contact disappears).
+// pair separates (the contact disappears). A pair whose bond broke while
+// the spheres overlapped (a crushed bond) keeps that overlap as its
+// reference: the contact pushes only for further approach, as a plastically
+// compacted contact would, instead of springing the crushed overlap back at
+// once (which would create energy from nothing).
 #include <bdem/core/vector.hpp>
 #include <bdem/search/concepts.hpp>
 
@@ -21,6 +25,7 @@ public:
   std::vector<std::uint8_t> touching;  // overlapping and not bonded at the last step
   std::vector<std::uint8_t> bonded;    // the pair has an intact bond
   std::vector<S> normal_force;         // last repulsive force magnitude, for output
+  std::vector<S> reference_overlap;    // overlap at bond breakage (>= 0), kept as history
 
   std::size_t size() const { return i.size(); }
   std::size_t active() const { return std::size_t(std::count(touching.begin(), touching.end(), 1)); }
@@ -31,6 +36,8 @@ public:
     std::vector<Index> ni, nj;
     Vec3Column<S> nus;
     std::vector<std::uint8_t> ntouch, nbond;
+    std::vector<S> nref;
+    nref.reserve(pairs.size());
     ni.reserve(pairs.size());
     nj.reserve(pairs.size());
     nus.reserve(pairs.size());
@@ -45,6 +52,7 @@ public:
         nj.push_back(b);
         nus.push_back(kept ? shear_displacement[old] : Vec3<S>::Zero());
         ntouch.push_back(kept ? touching[old] : 0);
+        nref.push_back(kept && old < reference_overlap.size() ? reference_overlap[old] : S(0));
         nbond.push_back(std::binary_search(bond_keys.begin(), bond_keys.end(), key) ? 1 : 0);
       }
     }
@@ -53,16 +61,20 @@ public:
     shear_displacement.swap(nus);
     touching.swap(ntouch);
     bonded.swap(nbond);
+    reference_overlap.swap(nref);
     normal_force.assign(size(), S(0));
   }
 
-  // The bond of pair (a, b), a < b, broke: the pair may now be in contact.
-  void release_bond(Index a, Index b) {
+  // The bond of pair (a, b), a < b, broke: the pair may now be in contact;
+  // `overlap` (> 0 for a crushed bond) becomes its reference overlap.
+  void release_bond(Index a, Index b, S overlap = S(0)) {
     const std::uint64_t key = pair_key(a, b);
     auto lo = std::lower_bound(i.begin(), i.end(), a);
     for (auto k = std::size_t(lo - i.begin()); k < size() && i[k] == a; ++k)
       if (pair_key(i[k], j[k]) == key) {
         bonded[k] = 0;
+        if (reference_overlap.size() != size()) reference_overlap.resize(size(), S(0));
+        reference_overlap[k] = std::max(S(0), overlap);
         return;
       }
   }
@@ -91,7 +103,9 @@ public:
       auto copy = column;
       for (std::size_t k = 0; k < rows.size(); ++k) column[k] = copy[rows[k]];
     };
+    if (reference_overlap.size() != size()) reference_overlap.resize(size(), S(0));
     apply(i); apply(j); apply(shear_displacement); apply(touching); apply(bonded); apply(normal_force);
+    apply(reference_overlap);
   }
 
   static std::uint64_t pair_key(Index a, Index b) {
