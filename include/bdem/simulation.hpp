@@ -617,7 +617,12 @@ private:
       B.broken.push_back({B.id[b], B.i[b], B.j[b], B.pair[b], k.mode, step_, time_, k.position,
                           k.normal_strain, k.shear_strain});
     }
-    for (const auto& k : breakages_) contacts_.release_bond(B.i[k.bond], B.j[k.bond]);
+    const auto& P = particles_;
+    for (const auto& k : breakages_) {
+      const Index i = B.i[k.bond], j = B.j[k.bond];
+      const S overlap = P.radius[i] + P.radius[j] - (P.position[j] - P.position[i]).norm();
+      contacts_.release_bond(i, j, overlap);
+    }
     contact_lists_valid_ = false;
   }
   void compact_broken() {
@@ -656,6 +661,8 @@ private:
     Vec3<S>* const shear = C.shear_displacement.data();
     std::uint8_t* const touching = C.touching.data();
     S* const normal_force = C.normal_force.data();
+    if (C.reference_overlap.size() != C.size()) C.reference_overlap.resize(C.size(), S(0));
+    const S* const reference = C.reference_overlap.data();
     const Index* const active = active_.data();
     const PairIndex* const pair = contact_pair_.data();
     Vec3<S>* const out_f = contact_force_.data();
@@ -668,7 +675,8 @@ private:
       const Index i = ci[c], j = cj[c];
       const S ri = radius[i], rj = radius[j];
       const Vec3<S> d = x[j] - x[i];
-      const S reach = ri + rj;
+      // A crushed pair pushes only beyond its reference overlap.
+      const S reach = ri + rj - reference[c];
       if (d.squaredNorm() >= reach * reach) {
         if (touching[c]) {
           touching[c] = 0;
@@ -679,13 +687,13 @@ private:
       }
       const S dist = d.norm();
       const S overlap = reach - dist;
-      // Contact point in the middle of the overlap.
-      const S fraction_i = (ri - S(0.5) * overlap) / dist;
+      // Contact point in the middle of the geometric overlap.
+      const S fraction_i = (ri - S(0.5) * (ri + rj - dist)) / dist;
       const PairFrame<S> f = pair_frame(x[i], x[j], v[i], v[j], w[i], w[j], fraction_i);
       Vec3<S>& u_s = shear[c];
       advance_shear_displacement(u_s, f, w[i], w[j], dt);
       const S mi = mass[i], mj = mass[j];
-      const ContactGeometry<S> g{overlap, ri * rj / reach, -f.relative_velocity.dot(f.normal),
+      const ContactGeometry<S> g{overlap, ri * rj / (ri + rj), -f.relative_velocity.dot(f.normal),
                                  mi * mj / (mi + mj)};
       const ContactForce<S> cf = ContactLawType::respond(contact_params_[pair[c]], g, u_s);
       const Vec3<S> force_j = cf.normal * f.normal + cf.tangential;
