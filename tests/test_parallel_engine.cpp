@@ -98,7 +98,18 @@ bool same(const Outcome& a, const Outcome& b) {
          a.broken[k].mode == b.broken[k].mode && a.broken[k].normal_strain == b.broken[k].normal_strain;
   ok = ok && a.contact_i == b.contact_i && a.contact_j == b.contact_j && a.touching == b.touching &&
        same_bits(a.contact_shear, b.contact_shear);
-  return ok && a.stress == b.stress;
+  ok = ok && a.stress == b.stress;
+  if (!ok) {
+    std::printf("  differ: positions %d forces %d energy %d broken %zu/%zu contacts %d shear %d stress %d\n",
+                !same_bits(p.position, q.position), !same_bits(p.force, q.force),
+                std::memcmp(&a.energy, &b.energy, sizeof a.energy) != 0, a.broken.size(), b.broken.size(),
+                a.contact_i != b.contact_i || a.touching != b.touching,
+                !same_bits(a.contact_shear, b.contact_shear), a.stress != b.stress);
+    std::printf("  energies: %.17g %.17g | %.17g %.17g | %.17g %.17g\n", a.energy.contact_stored,
+                b.energy.contact_stored, a.energy.friction_dissipated, b.energy.friction_dissipated,
+                a.energy.kinetic, b.energy.kinetic);
+  }
+  return ok;
 }
 
 void thread_count_independence() {

@@ -54,8 +54,10 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <numeric>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -108,6 +110,21 @@ struct SimulationSettings {
   S reorder_distance = S(0);
   SpaceFillingCurve curve = SpaceFillingCurve::hilbert;
   ForceScheme force_scheme = ForceScheme::automatic;
+  // Quasi-static tools (docs/PERFORMANCE.md, "Fewer steps"):
+  // time_step_target > 0: per-particle mass scaling ("density scaling") at
+  // the first time-step choice: every particle whose own critical step
+  // (with the stiffness of its bonds, contacts and boundaries then) is
+  // below time_step_target / time_step_safety gets its mass and inertia
+  // multiplied so that it reaches it; the others keep theirs. Fewer steps
+  // than uniform mass_scaling for the same dt, with less added inertia
+  // (added_mass_fraction() says how much).
+  S time_step_target = S(0);
+  // adaptive_time_step: the estimate also counts every unbonded candidate
+  // within the skin as a contact (so contacts that form before the next
+  // rebuild are covered), and it is renewed after steps that break bonds
+  // (at most every time_step_interval steps) as well as at rebuilds.
+  bool adaptive_time_step = false;
+  std::uint64_t time_step_interval = 100;
 
   void validate() const {
     require(std::isfinite(local_damping) && local_damping >= S(0) && local_damping < S(1),
@@ -120,6 +137,8 @@ struct SimulationSettings {
     require_non_negative(reorder_distance, "reorder_distance");
     require(curve == SpaceFillingCurve::morton || curve == SpaceFillingCurve::hilbert, "curve",
             int(curve), "must be morton (0) or hilbert (1)");
+    require_non_negative(time_step_target, "time_step_target");
+    require(time_step_interval > 0, "time_step_interval", time_step_interval, "must be >= 1");
     require(force_scheme == ForceScheme::automatic || force_scheme == ForceScheme::direct ||
                 force_scheme == ForceScheme::gather,
             "force_scheme", int(force_scheme), "must be automatic (0), direct (1) or gather (2)");
@@ -237,9 +256,18 @@ public:
   }
 
   // Critical time step estimate (integrate/time_step.hpp) with the bonds,
-  // the current contacts and the boundaries.
+  // the current contacts and the boundaries (and, with
+  // settings.adaptive_time_step, the candidates that may touch).
   S critical_time_step() const {
-    std::vector<S> kt(particles_.size(), S(0)), kr(particles_.size(), S(0));
+    std::vector<S> kt, kr;
+    stiffness(kt, kr);
+    return bdem::critical_time_step(particles_, kt, kr);
+  }
+
+  // Translational and rotational stiffness on each particle (time step).
+  void stiffness(std::vector<S>& kt, std::vector<S>& kr) const {
+    kt.assign(particles_.size(), S(0));
+    kr.assign(particles_.size(), S(0));
     for (std::size_t b = 0; b < bonds_.size(); ++b) {
       const auto& p = bond_params_[bonds_.pair[b]];
       const S scale = bonds_.area[b] / bonds_.length0[b];
@@ -251,9 +279,11 @@ public:
       kr[bonds_.j[b]] += ks * lj * lj;
     }
     for (std::size_t c = 0; c < contacts_.size(); ++c) {
-      if (!contacts_.touching[c]) continue;
+      const bool potential = settings_.adaptive_time_step && !contacts_.bonded[c];
+      if (!contacts_.touching[c] && !potential) continue;
       const Index a = contacts_.i[c], b = contacts_.j[c];
-      const auto g = contact_geometry(a, b);
+      auto g = contact_geometry(a, b);
+      if (!contacts_.touching[c]) g.overlap = std::max(g.overlap, settings_.verlet_skin);
       const S kn = ContactLawType::normal_stiffness(contact_params_[pair_of(a, b)], g);
       kt[a] += kn;
       kt[b] += kn;
@@ -262,8 +292,10 @@ public:
     }
     for (const auto& boundary : boundaries_)
       if (boundary.add_stiffness) boundary.add_stiffness(*this, kt);
-    return bdem::critical_time_step(particles_, kt, kr);
   }
+
+  // Mass added by settings.time_step_target, over the sample's mass.
+  S added_mass_fraction() const { return added_mass_fraction_; }
 
   // Forces a time step; above the critical estimate it is refused.
   void set_time_step(S dt) {
@@ -290,19 +322,29 @@ public:
     const int threads = settings_.force_scheme == ForceScheme::direct
                             ? 1
                             : team_size(work, parallel_min_interactions);
-    if (threads > 1 || settings_.force_scheme == ForceScheme::gather)
-      gathered_forces(threads, clock);
-    else
+    const IntegratorSettings<S> integ{settings_.local_damping, settings_.gravity};
+    StepReport<S> report;
+    if (threads > 1 || settings_.force_scheme == ForceScheme::gather) {
+      report = team_step(threads, integ, clock);
+    } else {
       direct_forces(clock);
-    for (auto& boundary : boundaries_) boundary.apply(*this);
-    clock.lap(PhaseTimes::boundaries);
-    IntegratorSettings<S> integ{settings_.local_damping, settings_.gravity};
-    const StepReport<S> report = IntegratorType::advance(particles_, dt_, integ);
+      for (auto& boundary : boundaries_) boundary.apply(*this);
+      clock.lap(PhaseTimes::boundaries);
+      report = IntegratorType::advance(particles_, dt_, integ);
+    }
     energy_.kinetic = report.kinetic_energy;
     energy_.damping_dissipated += report.damping_work;
     energy_.gravity_work += report.gravity_work;
     moved_bound_ += report.max_displacement;
     ++step_;
+    if (settings_.adaptive_time_step && !dt_forced_) {
+      if (bonds_broke_) renew_time_step_ = true;
+      if (renew_time_step_ && step_ >= last_estimate_ + settings_.time_step_interval) {
+        choose_time_step();
+        renew_time_step_ = false;
+      }
+    }
+    bonds_broke_ = false;
     time_ += dt_;
     clock.lap(PhaseTimes::integrate);
     for (auto& [every, observer] : observers_)
@@ -360,6 +402,8 @@ public:
   std::uint64_t step_count() const { return step_; }
   S time() const { return time_; }
   bool time_step_forced() const { return dt_forced_; }
+  // How many times the time step was estimated (first step, rebuilds, adaptive renewals).
+  std::uint64_t time_step_estimates() const { return estimates_; }
   PairIndex pair_of(Index a, Index b) const {
     return table_.pair(particles_.phase[a], particles_.phase[b]);
   }
@@ -402,10 +446,35 @@ private:
   };
 
   void choose_time_step() {
+    if (settings_.time_step_target > S(0) && !density_scaled_) scale_densities();
     const S critical = critical_time_step();
     require(std::isfinite(critical), "critical time step", critical,
             "no stiffness acts on any particle: force a time step with set_time_step");
     dt_ = settings_.time_step_safety * critical;
+    last_estimate_ = step_;
+    ++estimates_;
+  }
+
+  // Per-particle mass scaling to settings.time_step_target (once).
+  void scale_densities() {
+    density_scaled_ = true;
+    std::vector<S> kt, kr;
+    stiffness(kt, kr);
+    const S wanted = settings_.time_step_target / settings_.time_step_safety;
+    S total = 0, added = 0;
+    auto& P = particles_;
+    for (std::size_t p = 0; p < P.size(); ++p) {
+      total += P.mass[p];
+      S own = std::numeric_limits<S>::infinity();
+      if (kt[p] > S(0)) own = std::min(own, std::sqrt(P.mass[p] / kt[p]));
+      if (kr[p] > S(0)) own = std::min(own, std::sqrt(P.inertia[p] / kr[p]));
+      if (!(own < wanted)) continue;
+      const S factor = (wanted / own) * (wanted / own);
+      added += P.mass[p] * (factor - S(1));
+      P.mass[p] *= factor;
+      P.inertia[p] *= factor;
+    }
+    added_mass_fraction_ = total > S(0) ? added / total : S(0);
   }
 
   // --- Verlet lists --------------------------------------------------------
@@ -574,36 +643,91 @@ private:
     Vec3<S>* const out_tj = bond_torque_j_.data();
     const S dt = dt_;
     S stored = 0, work = 0;
-    for (std::size_t b = b0; b < b1; ++b) {
+    // After the law: outputs, forces to the particles (or the per-bond
+    // arrays), energy sums and the crack record, bond by bond in order.
+    auto finish = [&](std::size_t b, const PairFrame<S>& f, const BondStrain<S>& e,
+                      const BondStress<S>& s, const Vec3<S>& force_j, const Vec3<S>& torque_j,
+                      const Vec3<S>& torque_i) {
+      const Index i = bi[b], j = bj[b];
+      const S l0 = length0[b], area = area_of[b];
+      shear[b] = e.shear * l0;
+      if constexpr (Direct) {
+        force[j] += force_j;
+        force[i] -= force_j;
+        torque[j] += torque_j;
+        torque[i] -= torque_i;
+      } else {
+        out_f[b] = force_j;
+        out_tj[b] = torque_j;
+        out_ti[b] = torque_i;
+      }
+      // Power into the bond: -F_j . (v_j - v_i) at the contact point.
+      work -= force_j.dot(f.relative_velocity);
+      normal_force[b] = s.normal * area;
+      damage[b] = s.damage;
+      stored += BondLawType::stored_energy_density(params_of[pair[b]], state[b], e) * area * l0;
+      if (s.failure != BondFailure::none) [[unlikely]]
+        broken.push_back({b, s.failure, x[i] + f.arm_i, e.normal, e.shear.norm()});
+    };
+    auto one = [&](std::size_t b) {
       const Index i = bi[b], j = bj[b];
       const PairFrame<S> f = pair_frame(x[i], x[j], v[i], v[j], w[i], w[j], branch[b]);
       Vec3<S> u = shear[b];
       advance_shear_displacement(u, f, w[i], w[j], dt);
       const S l0 = length0[b];
       BondStrain<S> e{(f.distance - l0) / l0, u / l0};
-      const auto& params = params_of[pair[b]];
-      const BondStress<S> s = BondLawType::respond(params, state[b], e);
-      shear[b] = e.shear * l0;
-      const S area = area_of[b];
-      const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
-      if constexpr (Direct) {
-        force[j] += force_j;
-        force[i] -= force_j;
-        torque[j] += f.arm_j.cross(force_j);
-        torque[i] -= f.arm_i.cross(force_j);
-      } else {
-        out_f[b] = force_j;
-        out_tj[b] = f.arm_j.cross(force_j);
-        out_ti[b] = f.arm_i.cross(force_j);
+      const BondStress<S> s = BondLawType::respond(params_of[pair[b]], state[b], e);
+      const Vec3<S> force_j = -area_of[b] * (s.normal * f.normal + s.shear);
+      finish(b, f, e, s, force_j, f.arm_j.cross(force_j), f.arm_i.cross(force_j));
+    };
+    std::size_t b = b0;
+#if defined(BDEM_HAS_PAIR_KINEMATICS_X2) && !defined(BDEM_NO_X2)
+    if constexpr (std::is_same_v<S, double>) {
+      // Two bonds at a time, one per SSE2 lane, for everything but the law:
+      // the same operations per bond, so bit-identical to one().
+      using detail::Lanes;
+      using detail::lanes;
+      PairFrame<S> f[2];
+      BondStrain<S> e[2];
+      BondStress<S> st[2];
+      Vec3<S> F[2], Tj[2], Ti[2];
+      for (; b + 1 < b1; b += 2) {
+        const Index i0 = bi[b], j0 = bj[b], i1 = bi[b + 1], j1 = bj[b + 1];
+        Vec3<S> u0 = shear[b], u1 = shear[b + 1];
+        pair_kinematics_x2({&x[i0], &x[j0], &v[i0], &v[j0], &w[i0], &w[j0], branch[b]},
+                           {&x[i1], &x[j1], &v[i1], &v[j1], &w[i1], &w[j1], branch[b + 1]}, dt, f[0],
+                           f[1], u0, u1);
+        {
+          const Lanes l0 = lanes(length0[b], length0[b + 1]);
+          detail::store((lanes(f[0].distance, f[1].distance) - l0) / l0, e[0].normal, e[1].normal);
+          for (int k = 0; k < 3; ++k) detail::store(lanes(u0[k], u1[k]) / l0, e[0].shear[k], e[1].shear[k]);
+        }
+        st[0] = BondLawType::respond(params_of[pair[b]], state[b], e[0]);
+        st[1] = BondLawType::respond(params_of[pair[b + 1]], state[b + 1], e[1]);
+        {
+          // force_j = -area (sigma_n n + tau); torques arm x force_j.
+          const Lanes minus_area = lanes(-area_of[b], -area_of[b + 1]);
+          const Lanes sn = lanes(st[0].normal, st[1].normal);
+          Lanes fc[3], aj[3], ai[3];
+          for (int k = 0; k < 3; ++k) {
+            fc[k] = minus_area * (sn * lanes(f[0].normal[k], f[1].normal[k]) +
+                                  lanes(st[0].shear[k], st[1].shear[k]));
+            aj[k] = lanes(f[0].arm_j[k], f[1].arm_j[k]);
+            ai[k] = lanes(f[0].arm_i[k], f[1].arm_i[k]);
+            detail::store(fc[k], F[0][k], F[1][k]);
+          }
+          for (int k = 0; k < 3; ++k) {
+            const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+            detail::store(aj[k1] * fc[k2] - aj[k2] * fc[k1], Tj[0][k], Tj[1][k]);
+            detail::store(ai[k1] * fc[k2] - ai[k2] * fc[k1], Ti[0][k], Ti[1][k]);
+          }
+        }
+        finish(b, f[0], e[0], st[0], F[0], Tj[0], Ti[0]);
+        finish(b + 1, f[1], e[1], st[1], F[1], Tj[1], Ti[1]);
       }
-      // Power into the bond: -F_j . (v_j - v_i) at the contact point.
-      work -= force_j.dot(f.relative_velocity);
-      normal_force[b] = s.normal * area;
-      damage[b] = s.damage;
-      stored += BondLawType::stored_energy_density(params, state[b], e) * area * l0;
-      if (s.failure != BondFailure::none) [[unlikely]]
-        broken.push_back({b, s.failure, x[i] + f.arm_i, e.normal, e.shear.norm()});
     }
+#endif
+    for (; b < b1; ++b) one(b);
     partial[0] = stored;
     partial[1] = work;
   }
@@ -626,6 +750,7 @@ private:
     contact_lists_valid_ = false;
   }
   void compact_broken() {
+    bonds_broke_ = true;
     remove_.assign(bonds_.size(), 0);
     for (const auto& k : breakages_) remove_[k.bond] = 1;
     bonds_.compact(remove_);
@@ -645,8 +770,10 @@ private:
 
   // --- contacts ------------------------------------------------------------------
 
+  // Contacts list[a0 .. a1) (candidate indices); each writes its stored
+  // energy and slip work to its own slot (summed in list order afterwards).
   template <bool Direct>
-  BDEM_FLATTEN void contact_block(std::size_t a0, std::size_t a1, S* partial) {
+  BDEM_FLATTEN void contact_block(const Index* list, std::size_t a0, std::size_t a1) {
     auto& P = particles_;
     auto& C = contacts_;
     const Vec3<S>* const x = P.position.data();
@@ -663,15 +790,17 @@ private:
     S* const normal_force = C.normal_force.data();
     if (C.reference_overlap.size() != C.size()) C.reference_overlap.resize(C.size(), S(0));
     const S* const reference = C.reference_overlap.data();
-    const Index* const active = active_.data();
+    const Index* const active = list;
+    S* const energy = contact_energy_.data();
     const PairIndex* const pair = contact_pair_.data();
     Vec3<S>* const out_f = contact_force_.data();
     Vec3<S>* const out_ti = contact_torque_i_.data();
     Vec3<S>* const out_tj = contact_torque_j_.data();
     const S dt = dt_;
-    S stored = 0, slip = 0;
     for (std::size_t a = a0; a < a1; ++a) {
       const std::size_t c = active[a];
+      energy[2 * c] = S(0);
+      energy[2 * c + 1] = S(0);
       const Index i = ci[c], j = cj[c];
       const S ri = radius[i], rj = radius[j];
       const Vec3<S> d = x[j] - x[i];
@@ -709,18 +838,18 @@ private:
       }
       touching[c] = 1;
       normal_force[c] = cf.normal;
-      stored += cf.stored_energy;
-      slip += cf.slip_work;
+      energy[2 * c] = cf.stored_energy;
+      energy[2 * c + 1] = cf.slip_work;
     }
-    partial[0] = stored;
-    partial[1] = slip;
   }
 
-  void sum_contact_partials(std::size_t blocks) {
+  // Contact energies, summed over the active list in candidate order
+  // (however and whenever each contact was evaluated).
+  void sum_contact_energy() {
     S stored = 0, slip = 0;
-    for (std::size_t k = 0; k < blocks; ++k) {
-      stored += contact_partial_[2 * k];
-      slip += contact_partial_[2 * k + 1];
+    for (const Index c : active_) {
+      stored += contact_energy_[2 * c];
+      slip += contact_energy_[2 * c + 1];
     }
     energy_.contact_stored = stored;
     energy_.friction_dissipated += slip;
@@ -743,12 +872,9 @@ private:
     }
     clock.lap(PhaseTimes::bonds);
     ensure_contact_lists(false);
-    const std::size_t na = active_.size(), contact_blocks = block_count(na);
-    contact_partial_.resize(2 * contact_blocks);
-    for (std::size_t k = 0; k < contact_blocks; ++k)
-      contact_block<true>(k * reduction_block, std::min(na, (k + 1) * reduction_block),
-                          &contact_partial_[2 * k]);
-    sum_contact_partials(contact_blocks);
+    contact_energy_.resize(2 * contacts_.size());
+    contact_block<true>(active_.data(), 0, active_.size());
+    sum_contact_energy();
     clock.lap(PhaseTimes::contacts);
   }
 
@@ -796,7 +922,20 @@ private:
     }
   }
 
-  void gathered_forces(int threads, Clock& clock) {
+  static constexpr bool integrator_has_blocks = requires(
+      ParticleStore<S>& p, S dt, const IntegratorSettings<S>& set, std::size_t k, S* partial) {
+    IntegratorType::advance_block(p, dt, set, k, k, partial);
+    { IntegratorType::reduce(partial, k) } -> std::same_as<StepReport<S>>;
+  };
+
+  // One step's forces, boundaries and (with a block-wise integrator) the
+  // integration in one parallel region: bonds and the contacts of the
+  // step's active list run side by side, then (only in a step that broke
+  // bonds) one thread records the breakages and evaluates the contacts
+  // they free, then every particle gathers its forces, one thread runs the
+  // boundaries, and the team integrates. Two barriers in a step without
+  // breakage, besides the region's own fork and join.
+  StepReport<S> team_step(int threads, const IntegratorSettings<S>& integ, Clock& clock) {
     const std::size_t n = particles_.size();
     ensure_bond_incidence();
     ensure_contact_lists(true);
@@ -808,62 +947,118 @@ private:
     contact_force_.resize(contacts_.size());
     contact_torque_i_.resize(contacts_.size());
     contact_torque_j_.resize(contacts_.size());
+    contact_energy_.resize(2 * contacts_.size());
     if (team_broken_.size() < std::size_t(threads)) team_broken_.resize(std::size_t(threads));
     for (auto& list : team_broken_) list.clear();
     const std::size_t particle_blocks = block_count(n);
-    std::size_t contact_blocks = 0;
+    const std::size_t contact_blocks = block_count(active_.size());
+    integrator_partial_.resize(4 * particle_blocks);
+    breakages_.clear();
     const bool timed = clock.on();
-    std::chrono::steady_clock::time_point bonds_done{};
-    auto after_bonds = [&] {  // one thread, between the passes
-      if (timed) bonds_done = std::chrono::steady_clock::now();
-      breakages_.clear();
-      for (const auto& list : team_broken_) breakages_.insert(breakages_.end(), list.begin(), list.end());
-      if (!breakages_.empty()) {
-        record_broken();
-        ensure_contact_lists(true);
-      }
-      contact_blocks = block_count(active_.size());
-      contact_partial_.resize(2 * contact_blocks);
+    std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{};
+    int broke = 0;
+    auto bonds = [&](std::size_t k, std::vector<Breakage>& broken) {
+      bond_block<false>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
+                        &bond_partial_[2 * k], broken);
     };
     auto contacts = [&](std::size_t k) {
-      contact_block<false>(k * reduction_block, std::min(active_.size(), (k + 1) * reduction_block),
-                           &contact_partial_[2 * k]);
+      contact_block<false>(active_.data(), k * reduction_block,
+                           std::min(active_.size(), (k + 1) * reduction_block));
+    };
+    // One thread, once every thread is past the bonds and contacts.
+    auto breakage = [&] {
+      breakages_.clear();
+      for (const auto& list : team_broken_) breakages_.insert(breakages_.end(), list.begin(), list.end());
+      previous_active_ = active_;
+      record_broken();
+      ensure_contact_lists(true);
+      freed_.clear();
+      std::set_difference(active_.begin(), active_.end(), previous_active_.begin(),
+                          previous_active_.end(), std::back_inserter(freed_));
+      contact_block<false>(freed_.data(), 0, freed_.size());
     };
     auto gather = [&](std::size_t k) {
       gather_block(k * reduction_block, std::min(n, (k + 1) * reduction_block));
     };
+    auto boundaries = [&] {
+      if (timed) t_forces = std::chrono::steady_clock::now();
+      // The books and the bond rows as the one-thread path leaves them
+      // before the boundaries run (same sums in the same order).
+      sum_bond_partials(bond_blocks);
+      sum_contact_energy();
+      if (!breakages_.empty()) compact_broken();
+      for (auto& boundary : boundaries_) boundary.apply(*this);
+      if (timed) t_boundaries = std::chrono::steady_clock::now();
+    };
+    auto integrate = [&](std::size_t k) {
+      if constexpr (integrator_has_blocks)
+        IntegratorType::advance_block(particles_, dt_, integ, k * reduction_block,
+                                      std::min(n, (k + 1) * reduction_block),
+                                      &integrator_partial_[4 * k]);
+    };
     if (threads <= 1) {
-      for (std::size_t k = 0; k < bond_blocks; ++k)
-        bond_block<false>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
-                          &bond_partial_[2 * k], team_broken_[0]);
-      after_bonds();
+      breakages_.clear();
+      for (std::size_t k = 0; k < bond_blocks; ++k) bonds(k, team_broken_[0]);
+      if (timed) t_bonds = std::chrono::steady_clock::now();
       for (std::size_t k = 0; k < contact_blocks; ++k) contacts(k);
+      if (!team_broken_[0].empty()) breakage();
       for (std::size_t k = 0; k < particle_blocks; ++k) gather(k);
+      boundaries();
+      if constexpr (integrator_has_blocks)
+        for (std::size_t k = 0; k < particle_blocks; ++k) integrate(k);
     } else {
 #ifdef _OPENMP
 #pragma omp parallel num_threads(threads)
       {
         auto& broken = team_broken_[std::size_t(omp_get_thread_num())];
-#pragma omp for schedule(static)
-        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(bond_blocks); ++k) {
-          const std::size_t kk = std::size_t(k);
-          bond_block<false>(kk * reduction_block, std::min(nb, (kk + 1) * reduction_block),
-                            &bond_partial_[2 * kk], broken);
+#pragma omp for schedule(static) nowait
+        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(bond_blocks); ++k) bonds(std::size_t(k), broken);
+        if (!broken.empty()) {
+#pragma omp atomic write
+          broke = 1;
         }
-#pragma omp single
-        after_bonds();
+        if (timed) {
+#pragma omp barrier
+#pragma omp master
+          t_bonds = std::chrono::steady_clock::now();
+        }
 #pragma omp for schedule(static)
         for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(contact_blocks); ++k) contacts(std::size_t(k));
+        int any;
+#pragma omp atomic read
+        any = broke;
+        if (any) {
+#pragma omp single
+          breakage();
+        }
 #pragma omp for schedule(static)
         for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(particle_blocks); ++k) gather(std::size_t(k));
+#pragma omp single
+        boundaries();
+        if constexpr (integrator_has_blocks) {
+#pragma omp for schedule(static) nowait
+          for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(particle_blocks); ++k) integrate(std::size_t(k));
+        }
       }
 #endif
     }
-    sum_bond_partials(bond_blocks);
-    sum_contact_partials(contact_blocks);
-    if (!breakages_.empty()) compact_broken();
-    // The bonds phase ends inside the region, where the passes meet.
-    clock.split(PhaseTimes::bonds, bonds_done, PhaseTimes::contacts);
+    StepReport<S> report;
+    if constexpr (integrator_has_blocks)
+      report = IntegratorType::reduce(integrator_partial_.data(), particle_blocks);
+    else
+      report = IntegratorType::advance(particles_, dt_, integ);
+    if (timed) {
+      clock.split(PhaseTimes::bonds, t_bonds, PhaseTimes::contacts);
+      // (split put everything after t_bonds into contacts: move the
+      // boundaries and the integration to their own phases.)
+      const double boundary_s = std::chrono::duration<double>(t_boundaries - t_forces).count();
+      const double rest_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_boundaries).count();
+      times_.seconds[PhaseTimes::contacts] -= boundary_s + rest_s;
+      times_.seconds[PhaseTimes::boundaries] += boundary_s;
+      times_.seconds[PhaseTimes::integrate] += rest_s;
+    }
+    return report;
   }
 
   ParticleStore<S> particles_;
@@ -882,7 +1077,8 @@ private:
   std::vector<std::uint8_t> remove_;
   std::vector<Breakage> breakages_;
   std::vector<std::vector<Breakage>> team_broken_;
-  std::vector<S> bond_partial_, contact_partial_;
+  std::vector<S> bond_partial_, contact_energy_, integrator_partial_;
+  std::vector<Index> previous_active_, freed_;
   // Gather path: per-interaction results and incidence lists.
   Vec3Column<S> bond_force_, bond_torque_i_, bond_torque_j_;
   Vec3Column<S> contact_force_, contact_torque_i_, contact_torque_j_;
@@ -897,6 +1093,9 @@ private:
   PhaseTimes times_;
   S dt_ = S(0);
   bool dt_forced_ = false;
+  bool density_scaled_ = false, bonds_broke_ = false, renew_time_step_ = false;
+  S added_mass_fraction_ = S(0);
+  std::uint64_t last_estimate_ = 0, estimates_ = 0;
   bool candidates_valid_ = false;
   std::uint64_t step_ = 0;
   S time_ = S(0);

@@ -56,9 +56,19 @@ struct Leapfrog {
 
   static StepReport<S> advance(ParticleStore<S>& p, S dt, const IntegratorSettings<S>& set) {
     const std::size_t n = p.size();
-    const std::size_t blocks = block_count(n);
-    // Per block: kinetic, damping, gravity, max move^2.
-    std::vector<S> partial(4 * blocks, S(0));
+    std::vector<S> partial(4 * block_count(n), S(0));
+    for_blocks(n, team_size(n, parallel_min_particles), [&](std::size_t k, std::size_t b0, std::size_t b1) {
+      advance_block(p, dt, set, b0, b1, &partial[4 * k]);
+    });
+    return reduce(partial.data(), block_count(n));
+  }
+
+  // The update of particles [b0, b1) (one block of core/parallel.hpp);
+  // writes the block's kinetic energy, damping work, gravity work and
+  // largest squared move to partial[0..3]. An engine that runs its own
+  // team calls this per block and reduce() after; advance() does both.
+  static void advance_block(ParticleStore<S>& p, S dt, const IntegratorSettings<S>& set,
+                            std::size_t b0, std::size_t b1, S* partial) {
     const S alpha = set.local_damping;
     Vec3<S>* const force = p.force.data();
     Vec3<S>* const torque = p.torque.data();
@@ -67,40 +77,42 @@ struct Leapfrog {
     Vec3<S>* const position = p.position.data();
     const S* const mass = p.mass.data();
     const S* const inertia = p.inertia.data();
-    for_blocks(n, team_size(n, parallel_min_particles), [&](std::size_t k, std::size_t b0, std::size_t b1) {
-      S kinetic = 0, damping = 0, gravity = 0, max_move2 = 0;
-      for (std::size_t i = b0; i < b1; ++i) {
-        const S m = mass[i], I = inertia[i];
-        Vec3<S> f = force[i] + m * set.gravity;
-        Vec3<S> t = torque[i];
-        Vec3<S> v_old = velocity[i], w_old = spin[i];
-        if (alpha > S(0)) {
-          // Damping with the velocity estimated at t (half a step ahead).
-          // (v_old + dt f / (2 m), as ((0.5 dt) f) / m, without its division.)
-          for (int c = 0; c < 3; ++c) {
-            const S f0 = f[c], t0 = t[c];
-            f[c] = detail::cundall_estimate(f0, v_old[c], S(0.5) * dt * f0, m, alpha);
-            t[c] = detail::cundall_estimate(t0, w_old[c], S(0.5) * dt * t0, I, alpha);
-          }
+    S kinetic = 0, damping = 0, gravity = 0, max_move2 = 0;
+    for (std::size_t i = b0; i < b1; ++i) {
+      const S m = mass[i], I = inertia[i];
+      Vec3<S> f = force[i] + m * set.gravity;
+      Vec3<S> t = torque[i];
+      Vec3<S> v_old = velocity[i], w_old = spin[i];
+      if (alpha > S(0)) {
+        // Damping with the velocity estimated at t (half a step ahead):
+        // v_old + dt f / (2 m), as ((0.5 dt) f) / m, without its division.
+        for (int c = 0; c < 3; ++c) {
+          const S f0 = f[c], t0 = t[c];
+          f[c] = detail::cundall_estimate(f0, v_old[c], S(0.5) * dt * f0, m, alpha);
+          t[c] = detail::cundall_estimate(t0, w_old[c], S(0.5) * dt * t0, I, alpha);
         }
-        const Vec3<S> v_new = v_old + (dt / m) * f;
-        const Vec3<S> w_new = w_old + (dt / I) * t;
-        const Vec3<S> v_mid = S(0.5) * (v_old + v_new), w_mid = S(0.5) * (w_old + w_new);
-        kinetic += S(0.5) * (m * v_mid.squaredNorm() + I * w_mid.squaredNorm());
-        // Work of the damping forces over the step (removed energy, >= 0).
-        damping += ((force[i] + m * set.gravity - f).dot(v_mid) + (torque[i] - t).dot(w_mid)) * dt;
-        gravity += (m * set.gravity).dot(v_mid) * dt;
-        velocity[i] = v_new;
-        spin[i] = w_new;
-        const Vec3<S> move = dt * v_new;
-        position[i] += move;
-        max_move2 = std::max(max_move2, move.squaredNorm());
       }
-      partial[4 * k] = kinetic;
-      partial[4 * k + 1] = damping;
-      partial[4 * k + 2] = gravity;
-      partial[4 * k + 3] = max_move2;
-    });
+      const Vec3<S> v_new = v_old + (dt / m) * f;
+      const Vec3<S> w_new = w_old + (dt / I) * t;
+      const Vec3<S> v_mid = S(0.5) * (v_old + v_new), w_mid = S(0.5) * (w_old + w_new);
+      kinetic += S(0.5) * (m * v_mid.squaredNorm() + I * w_mid.squaredNorm());
+      // Work of the damping forces over the step (removed energy, >= 0).
+      damping += ((force[i] + m * set.gravity - f).dot(v_mid) + (torque[i] - t).dot(w_mid)) * dt;
+      gravity += (m * set.gravity).dot(v_mid) * dt;
+      velocity[i] = v_new;
+      spin[i] = w_new;
+      const Vec3<S> move = dt * v_new;
+      position[i] += move;
+      max_move2 = std::max(max_move2, move.squaredNorm());
+    }
+    partial[0] = kinetic;
+    partial[1] = damping;
+    partial[2] = gravity;
+    partial[3] = max_move2;
+  }
+
+  // Adds the block results in block order.
+  static StepReport<S> reduce(const S* partial, std::size_t blocks) {
     StepReport<S> report;
     S max_move2 = 0;
     for (std::size_t k = 0; k < blocks; ++k) {
