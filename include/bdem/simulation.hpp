@@ -388,6 +388,7 @@ public:
   ParticleStore<S>& particles() { return particles_; }
   const ParticleStore<S>& particles() const { return particles_; }
   Bonds& bonds() {
+    update_bond_energy();
     bond_incidence_valid_ = false;  // the caller may add or reorder bonds
     return bonds_;
   }
@@ -395,7 +396,10 @@ public:
   const Contacts& contacts() const { return contacts_; }
   const Table& table() const { return table_; }
   const SimulationSettings<S>& settings() const { return settings_; }
-  const EnergyLedger<S>& energy() const { return energy_; }
+  const EnergyLedger<S>& energy() const {
+    update_bond_energy();
+    return energy_;
+  }
   void add_boundary_work(S work) { energy_.boundary_work += work; }
   void add_friction_dissipation(S work) { energy_.friction_dissipated += work; }
   void set_boundary_stored_energy(S stored) { energy_.boundary_stored = stored; }
@@ -532,6 +536,8 @@ private:
   }
 
   void apply_order(const std::vector<Index>& order) {
+    update_bond_energy();
+    strain_normal_.clear();
     bool identity = true;
     for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
     if (!identity) {
@@ -642,7 +648,8 @@ private:
     Vec3<S>* const out_ti = bond_torque_i_.data();
     Vec3<S>* const out_tj = bond_torque_j_.data();
     const S dt = dt_;
-    S stored = 0, work = 0;
+    S work = 0;
+    S* const strain_normal = strain_normal_.data();
     // After the law: outputs, forces to the particles (or the per-bond
     // arrays), energy sums and the crack record, bond by bond in order.
     auto finish = [&](std::size_t b, const PairFrame<S>& f, const BondStrain<S>& e,
@@ -665,7 +672,7 @@ private:
       work -= force_j.dot(f.relative_velocity);
       normal_force[b] = s.normal * area;
       damage[b] = s.damage;
-      stored += BondLawType::stored_energy_density(params_of[pair[b]], state[b], e) * area * l0;
+      strain_normal[b] = e.normal;
       if (s.failure != BondFailure::none) [[unlikely]]
         broken.push_back({b, s.failure, x[i] + f.arm_i, e.normal, e.shear.norm()});
     };
@@ -728,7 +735,7 @@ private:
     }
 #endif
     for (; b < b1; ++b) one(b);
-    partial[0] = stored;
+    partial[0] = S(0);
     partial[1] = work;
   }
 
@@ -753,19 +760,43 @@ private:
     bonds_broke_ = true;
     remove_.assign(bonds_.size(), 0);
     for (const auto& k : breakages_) remove_[k.bond] = 1;
+    std::size_t kept = 0;
+    for (std::size_t b = 0; b < bonds_.size(); ++b)
+      if (!remove_[b]) strain_normal_[kept++] = strain_normal_[b];
+    strain_normal_.resize(kept);
     bonds_.compact(remove_);
     bond_incidence_valid_ = false;
     breakages_.clear();
   }
 
   void sum_bond_partials(std::size_t blocks) {
-    S stored = 0, work = 0;
-    for (std::size_t k = 0; k < blocks; ++k) {
-      stored += bond_partial_[2 * k];
-      work += bond_partial_[2 * k + 1];
+    S work = 0;
+    for (std::size_t k = 0; k < blocks; ++k) work += bond_partial_[2 * k + 1];
+    energy_.bond_work += work * dt_;
+    bond_energy_stale_ = true;
+  }
+
+  // The elastic energy in the bonds at the last force evaluation, computed
+  // when it is asked for (energy(), every output, not every step): from
+  // each bond's law state and the strain it saw (normal strain kept per
+  // bond, shear strain u_s / L0), in fixed blocks.
+  void update_bond_energy() const {
+    if (!bond_energy_stale_) return;
+    bond_energy_stale_ = false;
+    const auto& B = bonds_;
+    if (strain_normal_.size() != B.size()) return;  // (rows changed by the caller)
+    S stored = 0;
+    for (std::size_t k = 0; k < block_count(B.size()); ++k) {
+      S block = 0;
+      for (std::size_t b = k * reduction_block; b < std::min(B.size(), (k + 1) * reduction_block); ++b) {
+        const S l0 = B.length0[b];
+        const BondStrain<S> e{strain_normal_[b], B.shear_displacement[b] / l0};
+        block += BondLawType::stored_energy_density(bond_params_[B.pair[b]], B.state[b], e) *
+                 B.area[b] * l0;
+      }
+      stored += block;
     }
     energy_.bond_stored = stored;
-    energy_.bond_work += work * dt_;
   }
 
   // --- contacts ------------------------------------------------------------------
@@ -861,6 +892,7 @@ private:
     particles_.clear_forces();
     const std::size_t nb = bonds_.size(), bond_blocks = block_count(nb);
     bond_partial_.resize(2 * bond_blocks);
+    strain_normal_.resize(nb);
     breakages_.clear();
     for (std::size_t k = 0; k < bond_blocks; ++k)
       bond_block<true>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
@@ -941,6 +973,7 @@ private:
     ensure_contact_lists(true);
     const std::size_t nb = bonds_.size(), bond_blocks = block_count(nb);
     bond_partial_.resize(2 * bond_blocks);
+    strain_normal_.resize(nb);
     bond_force_.resize(nb);
     bond_torque_i_.resize(nb);
     bond_torque_j_.resize(nb);
@@ -1077,7 +1110,8 @@ private:
   std::vector<std::uint8_t> remove_;
   std::vector<Breakage> breakages_;
   std::vector<std::vector<Breakage>> team_broken_;
-  std::vector<S> bond_partial_, contact_energy_, integrator_partial_;
+  std::vector<S> bond_partial_, contact_energy_, integrator_partial_, strain_normal_;
+  mutable bool bond_energy_stale_ = false;
   std::vector<Index> previous_active_, freed_;
   // Gather path: per-interaction results and incidence lists.
   Vec3Column<S> bond_force_, bond_torque_i_, bond_torque_j_;
@@ -1088,7 +1122,7 @@ private:
   bool bond_incidence_valid_ = false, contact_lists_valid_ = false, contact_incidence_valid_ = false;
   std::vector<Boundary> boundaries_;
   std::vector<std::pair<std::uint64_t, std::function<void(const Simulation&)>>> observers_;
-  EnergyLedger<S> energy_;
+  mutable EnergyLedger<S> energy_;
   bool timing_ = false;
   PhaseTimes times_;
   S dt_ = S(0);
