@@ -8,7 +8,7 @@
 //       [--strain-rate R] [--damping D] [--output-every N] [--max-steps N]
 //       [--max-strain E] [--stop-ratio R] [--young E] [--poisson P]
 //       [--sigmaT S] [--tanFrictionAngle T] [--epsCrackOnset E]
-//       [--relDuctility R] [--density RHO] [--gamma G] [--note TEXT]
+//       [--relDuctility R] [--density RHO] [--gamma G] [--reorder 0|1] [--note TEXT]
 #include "cpm_uniaxial.hpp"
 
 #include <bdem/io/csv.hpp>
@@ -50,6 +50,7 @@ void usage() {
       "  --young --poisson --sigmaT --tanFrictionAngle --epsCrackOnset --relDuctility\n"
       "                       CpmMat parameters (YADE uniax.py defaults)\n"
       "  --density RHO        (4800)   --gamma G   Eq. 1 range (0.5)\n"
+      "  --reorder 0|1        sort the particles along a Hilbert curve first (0)\n"
       "  --note TEXT          a comment line for the outputs (e.g. the engine revision)\n");
 }
 
@@ -89,6 +90,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--relDuctility") s.bond.relDuctility = number(a, v);
     else if (a == "--density") s.density = number(a, v);
     else if (a == "--gamma") s.gamma = number(a, v);
+    else if (a == "--reorder") s.reorder = number(a, v) != 0;
     else throw bdem::Error("unknown option '" + a + "' (see --help)");
   }
   if (o.packing.empty()) throw bdem::Error("option --packing: required");
@@ -128,7 +130,7 @@ int run(int argc, char** argv) {
           " ends " + std::to_string(st.bottom_count()) + " " + std::to_string(st.top_count()) +
           " L0 " + fmt(st.length0()) + " area " + fmt(r.area),
       "dt " + fmt(r.dt) + " strain_rate " + fmt(s.strain_rate) + " damping " + fmt(s.damping) +
-          " threads " + std::to_string(threads),
+          " threads " + std::to_string(threads) + (s.reorder ? " reorder hilbert" : ""),
       "CpmMat young " + fmt(s.bond.young) + " poisson " + fmt(s.bond.poisson) + " sigmaT " +
           fmt(s.bond.sigmaT) + " tanFrictionAngle " + fmt(s.bond.tanFrictionAngle) + " epsCrackOnset " +
           fmt(s.bond.epsCrackOnset) + " relDuctility " + fmt(s.bond.relDuctility) + " density " +

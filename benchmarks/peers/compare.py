@@ -2,7 +2,7 @@
 """compare.py: characteristics of curve.csv files written by bdem_cpm_compression
 and yade_cpm_compression.py, their differences, and one picture of all curves.
 
-    compare.py [--plot FILE.png] [--title T] LABEL=DIR [LABEL=DIR ...]
+    compare.py [--plot FILE.png] [--title T] LABEL=DIR|LABEL=CURVE.csv ...
 
 The first run is the reference the others are compared with. For each run:
 initial modulus (least-squares slope of stress on strain over the pre-peak
@@ -62,9 +62,11 @@ def main():
         label, _, folder = spec.partition('=')
         if not folder:
             sys.exit('compare.py: expected LABEL=DIR, got ' + spec)
-        comments, rows = read_csv(os.path.join(folder, 'curve.csv'))
+        # A run folder (curve.csv, timing.csv) or a curve file.
+        cpath = folder if folder.endswith('.csv') else os.path.join(folder, 'curve.csv')
+        comments, rows = read_csv(cpath)
         timing = None
-        tpath = os.path.join(folder, 'timing.csv')
+        tpath = os.path.join(os.path.dirname(cpath), 'timing.csv') if not folder.endswith('.csv') else ''
         if os.path.exists(tpath):
             _, t = read_csv(tpath)
             timing = t[0] if t else None
@@ -99,11 +101,12 @@ def main():
     if a.plot:
         data = []
         for r in runs:
-            path = os.path.abspath(os.path.join(r['folder'], 'curve.csv'))
+            f = r['folder']
+            path = os.path.abspath(f if f.endswith('.csv') else os.path.join(f, 'curve.csv'))
             data.append("'%s' using ($3*1e3):($4/1e6) with lines lw 2 title '%s'" % (path, r['label']))
         script = ("set terminal pngcairo size 1000,700 enhanced font 'DejaVu Sans,12'\n"
                   "set output '%s'\nset datafile separator ','\nset datafile commentschars '#'\n"
-                  "set key bottom right autotitle columnhead\nset grid\nset xlabel 'axial strain [10^{-3}]'\n"
+                  "set key bottom right autotitle columnhead\nset grid\nset xrange [0:*]\nset yrange [0:*]\nset xlabel 'axial strain [10^{-3}]'\n"
                   "set ylabel 'axial stress [MPa]'\nset title '%s'\nplot %s\n"
                   % (os.path.abspath(a.plot), a.title, ', \\\n     '.join(data)))
         subprocess.run(['gnuplot'], input=script.encode(), check=True)

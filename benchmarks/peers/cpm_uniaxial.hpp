@@ -76,6 +76,10 @@ struct UniaxialSettings {
   double stop_ratio = 0.5;          // stop once past the peak with stress < stop_ratio * peak
   double max_strain = 5e-3;         // stop at this strain
   std::uint64_t max_steps = 0;      // stop after this many steps (0: no limit)
+  // Sort the particles along a Hilbert curve before loading (engine feature,
+  // for locality; the end sets and reference particles stay the same
+  // particles). Off in the comparison: both codes keep the file's order.
+  bool reorder = false;
 
   void validate() const {
     bond.validate("CPM bond");
@@ -142,7 +146,10 @@ inline std::vector<std::string> curve_columns() {
 // boundary plus the velocity update between steps (see the file comment).
 class UniaxialStrainerBoundary {
 public:
-  UniaxialStrainerBoundary(CpmSimulation& sim, const UniaxialSettings& s, double area)
+  // `original`: the file index of each particle (after a reordering), so
+  // that the end sets list the same particles in the same order as YADE's.
+  UniaxialStrainerBoundary(CpmSimulation& sim, const UniaxialSettings& s, double area,
+                           const std::vector<Index>* original = nullptr)
       : sim_(sim), area_(area) {
     const auto& p = sim.particles();
     double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
@@ -164,6 +171,11 @@ public:
     }
     require(!bottom_.empty() && !top_.empty(), "strainer end sets", bottom_.size(),
             "need particles at both ends");
+    if (original) {
+      auto by_file_index = [&](Index a, Index b) { return (*original)[a] < (*original)[b]; };
+      std::sort(bottom_.begin(), bottom_.end(), by_file_index);
+      std::sort(top_.begin(), top_.end(), by_file_index);
+    }
     z_bottom0_ = p.position[bottom_.front()].z();
     z_top0_ = p.position[top_.front()].z();
     length0_ = z_top0_ - z_bottom0_;
@@ -253,7 +265,15 @@ inline UniaxialRun make_uniaxial_run(const Packing<double>& packing, const Uniax
   r.sim = std::make_unique<CpmSimulation>(cpm_particles(packing, s.density), cpm_table(s), ss);
   r.bonds0 = r.sim->create_bonds(BondingRule<double>{s.gamma, 1.0});
   r.area = packing_area(packing, s.area);
-  r.strainer = std::make_unique<UniaxialStrainerBoundary>(*r.sim, s, r.area);
+  std::vector<Index> order;
+  if (s.reorder) {
+#if defined(BDEM_SIMULATION_HAS_REORDER)
+    order = r.sim->reorder_particles(SpaceFillingCurve::hilbert);
+#else
+    throw Error("reorder: this engine cannot reorder particles");
+#endif
+  }
+  r.strainer = std::make_unique<UniaxialStrainerBoundary>(*r.sim, s, r.area, s.reorder ? &order : nullptr);
   r.dt_pwave = pwave_time_step(r.sim->particles(), s.bond.young, s.density);
   r.dt_critical = r.sim->critical_time_step();
   r.dt = s.dt > 0 ? s.dt : std::min(0.8 * r.dt_pwave, r.dt_critical);
@@ -353,8 +373,10 @@ struct CurveSummary {
   std::size_t modulus_points = 0;
 };
 
+// `window_peak` > 0: fit E0 over 10-40 % of that stress instead of the
+// curve's own peak (for a curve cut off before its peak).
 template <class Row>
-CurveSummary summarise(const std::vector<Row>& rows) {
+CurveSummary summarise(const std::vector<Row>& rows, double window_peak = 0) {
   CurveSummary c;
   std::size_t at = 0;
   for (std::size_t k = 0; k < rows.size(); ++k)
@@ -363,11 +385,12 @@ CurveSummary summarise(const std::vector<Row>& rows) {
       c.strain_at_peak = rows[k].strain;
       at = k;
     }
+  const double w = window_peak > 0 ? window_peak : c.peak;
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   std::size_t n = 0;
   for (std::size_t k = 0; k <= at && k < rows.size(); ++k) {
     const double y = rows[k].stress;
-    if (y < 0.1 * c.peak || y > 0.4 * c.peak) continue;
+    if (y < 0.1 * w || y > 0.4 * w) continue;
     const double x = rows[k].strain;
     sx += x;
     sy += y;

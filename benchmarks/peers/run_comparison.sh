@@ -12,7 +12,9 @@
 #
 # Outputs: OUT/<code>-<variant>-j<threads>[-r<repeat>]/curve.csv, timing.csv,
 # a .log per run, and OUT/versions.txt. Environment: BDEM (the driver, default
-# build-peers/benchmarks/peers/bdem_cpm_compression), YADE (default yade).
+# build-peers/benchmarks/peers/bdem_cpm_compression), YADE (default yade);
+# timing only: BDEM_ARGS (more driver options, e.g. --reorder 1), SKIP_YADE=1
+# (bdem runs only).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -71,7 +73,9 @@ case "$mode" in
     dt="$(dt_of "$out/dt-probe")"
     for r in $(seq 1 "$repeats"); do
       for t in "$@"; do
-        run_bdem "$out/bdem-j$t-r$r" "$t" --max-steps "$steps" --output-every 100
+        # shellcheck disable=SC2086
+        run_bdem "$out/bdem-j$t-r$r" "$t" --dt "$dt" --max-steps "$steps" --output-every 100 ${BDEM_ARGS:-}
+        [ -n "${SKIP_YADE:-}" ] && continue
         run_yade "$out/yade-agr1-j$t-r$r" "$t" 1 "$dt" --max-steps "$steps" --output-every 100 --count-damaged 0
       done
     done
