@@ -6,6 +6,7 @@
 //
 //   bench_step [--scale S] [--steps K] [--repeat R] [--warmup W] [--threads T]
 //              [--shuffle] [--no-reorder] [--packing-cache DIR] [--seed N]
+//              [--packing FILE] [--gamma G] [--scheme S]
 //
 // Each of the R repeats times K consecutive steps; the median repeat is
 // reported (the machine is shared: medians, not means). Per-step cost is
@@ -17,7 +18,10 @@
 //   --scheme S     force scheme: automatic (default), direct (one thread,
 //                  scatter) or gather (two-pass, any thread count).
 // The packing is cached as text under --packing-cache (default: the
-// working folder) so that every binary times the same sample.
+// working folder) so that every binary times the same sample; --packing
+// reads one instead (examples/data/default_packing.txt is the default
+// cyclic sample). Bonds by Eq. 1 with gamma = --gamma (default 0.5, as the
+// default cyclic configuration).
 #include <bdem/concrete.hpp>
 #include <bdem/io/packing_text.hpp>
 #include <bdem/packing/generator.hpp>
@@ -51,6 +55,8 @@ struct Options {
   int threads = 0;
   bool shuffle = false, reorder = true;
   std::string scheme = "automatic";
+  std::string packing;  // a packing file instead of a generated cylinder
+  double gamma = 0.5;   // bonding range of Eq. 1 (examples/configs/cyclic_default.json)
   std::string cache = ".";
   std::uint64_t seed = 1;
 };
@@ -71,6 +77,8 @@ Options parse(int argc, char** argv) {
     else if (a == "--shuffle") o.shuffle = true;
     else if (a == "--no-reorder") o.reorder = false;
     else if (a == "--scheme") o.scheme = value();
+    else if (a == "--packing") o.packing = value();
+    else if (a == "--gamma") o.gamma = std::stod(value());
     else if (a == "--packing-cache") o.cache = value();
     else if (a == "--seed") o.seed = std::stoull(value());
     else throw bdem::Error("unknown option '" + a + "'");
@@ -80,6 +88,7 @@ Options parse(int argc, char** argv) {
 
 bdem::Packing<double> sample(const Options& o) {
   namespace fs = std::filesystem;
+  if (!o.packing.empty()) return bdem::read_packing_text<double>(o.packing);
   char name[128];
   std::snprintf(name, sizeof name, "bench_step_packing_scale%.4g_seed%llu.txt", o.scale,
                 (unsigned long long)o.seed);
@@ -130,8 +139,10 @@ int main(int argc, char** argv) try {
     }
   }
 
-  // As examples/compression_driver.hpp with its built-in defaults.
-  const bdem::ConcreteParameters model;
+  // As examples/compression_driver.hpp: damping 0.3, safety 0.3, the
+  // model's default laws with the bonding range of the default config.
+  bdem::ConcreteParameters model;
+  model.bonding.gamma = o.gamma;
   bdem::SimulationSettings<double> ss;
   ss.local_damping = 0.3;
   ss.time_step_safety = 0.3;
@@ -177,8 +188,10 @@ int main(int argc, char** argv) try {
   const double cpu_median = cpu_per_step[cpu_per_step.size() / 2];
   const double np = double(sim.particles().size()), nb = double(sim.bonds().size());
 
-  std::printf("# bench_step: bonded concrete cylinder %.4g x %.4g m (scale %.4g), %s%s\n",
-              d, packing.domain.get("height"), o.scale, o.shuffle ? "shuffled particle order, " : "",
+  std::printf("# bench_step: bonded concrete cylinder %.4g x %.4g m (%s), gamma %.3g, %s%s\n",
+              d, packing.domain.get("height"),
+              o.packing.empty() ? ("generated, scale " + std::to_string(o.scale)).c_str() : o.packing.c_str(),
+              o.gamma, o.shuffle ? "shuffled particle order, " : "",
               reordered ? "reordered at set-up" : "no reorder");
   std::printf("# particles %.0f, bonds %.0f, contact candidates %zu, contacts %zu, dt %.3g s, "
               "strain after the run %.3e, broken bonds %zu\n",
