@@ -9,6 +9,9 @@
 // Monotonic loading is one load_to_strain segment.
 #include <bdem/core/error.hpp>
 
+#include <charconv>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -58,27 +61,33 @@ struct Protocol {
     return p;
   }
 
-  // Load targets increase strictly; unload targets are >= 0; holds > 0.
+  // Load targets increase strictly and stay below 0.5; unload targets are
+  // finite and >= 0; holds are finite and > 0.
   void validate(const std::string& where) const {
     require(!segments.empty(), where + " segments", segments.size(), "must not be empty");
     double last = 0;
-    for (std::size_t k = 0; k < segments.size(); ++k) {
-      const auto& s = segments[k];
-      const std::string field = detail::concat(where, " segment ", k + 1, " (", to_string(s.kind), ")");
-      switch (s.kind) {
-        case SegmentKind::load_to_strain:
-          require(std::isfinite(s.target) && s.target > last, field, s.target,
-                  detail::concat("the strain target must exceed the previous one (", last, ")"));
-          require(s.target < 0.5, field, s.target, "a strain above 0.5 is not a concrete test");
-          last = s.target;
-          break;
-        case SegmentKind::unload_to_stress:
-          require_non_negative(s.target, field);
-          break;
-        case SegmentKind::hold:
-          require_positive(s.target, field);
-          break;
-      }
+    for (std::size_t k = 0; k < segments.size(); ++k)
+      check_segment(segments[k], last,
+                    detail::concat(where, " segment ", k + 1, " (", to_string(segments[k].kind), ")"));
+  }
+
+  // One segment after the load target `last` (updated); `field` names it.
+  static void check_segment(const Segment& s, double& last, const std::string& field) {
+    switch (s.kind) {
+      case SegmentKind::load_to_strain:
+        require(std::isfinite(s.target) && s.target > last, field, s.target,
+                detail::concat("the strain target must exceed the previous one (", last, ")"));
+        require(s.target < 0.5, field, s.target, "a strain above 0.5 is not a concrete test");
+        last = s.target;
+        break;
+      case SegmentKind::unload_to_stress:
+        require_non_negative(s.target, field);
+        break;
+      case SegmentKind::hold:
+        require_positive(s.target, field);
+        break;
+      default:
+        require(false, field, int(s.kind), "unknown segment kind");
     }
   }
 
@@ -90,48 +99,101 @@ struct Protocol {
     return out.str();
   }
 
+  // Reads the text form; every error names `name`, the line and what was
+  // expected. A '#' starts a comment (a whole line or after the value);
+  // blank lines are skipped; Windows line endings are read.
   static Protocol parse(std::istream& in, const std::string& name) {
+    static constexpr const char* form =
+        "expected '<segment> <value> [unit]' with segment load_to_strain <strain>, "
+        "unload_to_stress <stress> [Pa|MPa] or hold <seconds> [s]";
     Protocol p;
     std::string line;
-    int number = 0;
+    std::size_t number = 0;
+    double last = 0;
     while (std::getline(in, line)) {
       ++number;
-      const auto first = line.find_first_not_of(" \t\r");
-      if (first == std::string::npos || line[first] == '#') continue;
-      std::istringstream words(line);
-      std::string kind, unit, extra;
-      double value = 0;
       const std::string where = detail::concat(name, ":", number);
-      if (!(words >> kind))
-        throw Error(where + ": expected '<segment> <value>'");
-      if (!(words >> value))
-        throw Error(detail::concat(where, ": expected a number after '", kind, "'"));
+      if (line.find('\0') != std::string::npos)
+        throw Error(where + ": NUL byte inside the line; expected a text file");
+      const auto hash = line.find('#');
+      if (hash != std::string::npos) line.resize(hash);
+      std::vector<std::string> words;
+      {
+        std::size_t k = 0;
+        while (k < line.size()) {
+          while (k < line.size() && is_blank(line[k])) ++k;
+          if (k == line.size()) break;
+          std::size_t e = k;
+          while (e < line.size() && !is_blank(line[e])) ++e;
+          words.emplace_back(line, k, e - k);
+          k = e;
+        }
+      }
+      if (words.empty()) continue;
       Segment s;
+      const std::string& kind = words[0];
       if (kind == "load_to_strain") s.kind = SegmentKind::load_to_strain;
       else if (kind == "unload_to_stress") s.kind = SegmentKind::unload_to_stress;
       else if (kind == "hold") s.kind = SegmentKind::hold;
       else
-        throw Error(detail::concat(where, ": unknown segment '", kind,
-                                   "'; expected load_to_strain, unload_to_stress or hold"));
+        throw Error(detail::concat(where, ": unknown segment '", shorten(kind), "'; ", form));
+      if (words.size() < 2)
+        throw Error(detail::concat(where, ": expected a number after '", kind, "'"));
+      // The value, and a unit written either apart ("0.5 MPa") or glued on ("0.5MPa").
+      const std::string& text = words[1];
+      const char* first = text.data();
+      const char* end = text.data() + text.size();
+      if (first != end && *first == '+' && end - first > 1 && first[1] != '-' && first[1] != '+')
+        ++first;
+      double value = 0;
+      const auto res = std::from_chars(first, end, value);
+      if (res.ec != std::errc() || res.ptr == first)
+        throw Error(detail::concat(where, ": '", shorten(text), "' after '", kind,
+                                   "' is not a number; expected a finite number"));
+      if (!std::isfinite(value))
+        throw Error(detail::concat(where, ": value '", shorten(text), "' of ", kind,
+                                   ": expected a finite number"));
+      std::string unit(res.ptr, end);
+      std::size_t next = 2;
+      if (unit.empty() && words.size() > 2) unit = words[next++];
+      if (words.size() > next)
+        throw Error(detail::concat(where, ": unexpected '", shorten(words[next]),
+                                   "' after the value; ", form));
       s.target = value;
-      if (words >> unit) {
+      if (!unit.empty()) {
         if (s.kind == SegmentKind::unload_to_stress && unit == "MPa") s.target *= 1e6;
         else if (!(s.kind == SegmentKind::unload_to_stress && unit == "Pa") &&
                  !(s.kind == SegmentKind::hold && unit == "s"))
-          throw Error(detail::concat(where, ": unit '", unit, "' not allowed for ", kind,
+          throw Error(detail::concat(where, ": unit '", shorten(unit), "' not allowed for ", kind,
                                      " (stress: Pa or MPa; hold: s; strain: none)"));
       }
-      if (words >> extra) throw Error(detail::concat(where, ": unexpected '", extra, "' after the value"));
+      check_segment(s, last, detail::concat(where, ": segment ", p.segments.size() + 1, " (", kind, ")"));
       p.segments.push_back(s);
     }
+    if (in.bad()) throw Error(name + ": read failed");
+    if (p.segments.empty())
+      throw Error(detail::concat(name, ": no segments (", number == 0 ? "empty file" : "only comments",
+                                 "); ", form, ", one per line"));
     p.validate(name);
     return p;
   }
 
   static Protocol read(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw Error("protocol file " + path + ": cannot be opened");
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw Error("protocol file " + path + ": is a directory; expected a protocol text file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("protocol file " + path + ": cannot be opened (no such file?)");
     return parse(in, path);
+  }
+
+private:
+  static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+  static std::string shorten(const std::string& s) {
+    std::string t = s.substr(0, 40);
+    for (char& c : t)
+      if (static_cast<unsigned char>(c) < 0x20) c = '?';
+    return s.size() > 40 ? t + "..." : t;
   }
 };
 
