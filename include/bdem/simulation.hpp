@@ -57,7 +57,9 @@
 #include <iterator>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <type_traits>
+#include <typeinfo>
 #include <utility>
 #include <vector>
 
@@ -336,7 +338,11 @@ public:
     energy_.damping_dissipated += report.damping_work;
     energy_.gravity_work += report.gravity_work;
     moved_bound_ += report.max_displacement;
+    last_report_ = report;
     ++step_;
+    // Energy the sample holds before any loading (overlaps of the packing),
+    // for the kinetic-energy guard.
+    if (step_ == 1) initial_energy_ = energy_.contact_stored + energy_.boundary_stored;
     if (settings_.adaptive_time_step && !dt_forced_) {
       if (bonds_broke_) renew_time_step_ = true;
       if (renew_time_step_ && step_ >= last_estimate_ + settings_.time_step_interval) {
@@ -412,8 +418,168 @@ public:
     return table_.pair(particles_.phase[a], particles_.phase[b]);
   }
   std::size_t active_contacts() const { return contacts_.active(); }
+  // What the integrator reported for the last step.
+  const StepReport<S>& last_step_report() const { return last_report_; }
+
+  // --- numerical guards (docs/RELIABILITY.md) ---------------------------------
+  // Throws bdem::Error naming the step, the particle (or bond) and the
+  // likely cause when the last step blew up:
+  //  * kinetic energy not finite (every call, one comparison),
+  //  * some particle moved more than max_move_fraction x its radius in the
+  //    step (every call: the integrator's largest move against the smallest
+  //    radius; the particles are scanned only when that bound is exceeded),
+  //  * with full_scan (every output interval): a position, velocity or
+  //    spin, or a bond force, that is not finite; kinetic energy above the
+  //    external work done plus the energy the packing held at the start.
+  // Reads the state only: a run is the same with or without the guard.
+  void check_numerics(S max_move_fraction = S(0.5), bool full_scan = true) const {
+    const auto& P = particles_;
+    if (step_ == 0 || P.empty()) return;
+    if (!std::isfinite(energy_.kinetic)) {
+      std::size_t worst = 0;
+      for (std::size_t p = 0; p < P.size(); ++p)
+        if (!P.velocity[p].allFinite() || !P.position[p].allFinite()) {
+          worst = p;
+          break;
+        }
+      blow_up(worst, detail::concat("the kinetic energy is ", energy_.kinetic));
+    }
+    if (max_move_fraction > S(0)) {
+      if (min_radius_ <= S(0)) min_radius_ = *std::min_element(P.radius.begin(), P.radius.end());
+      if (!(last_report_.max_displacement <= max_move_fraction * min_radius_))
+        for (std::size_t p = 0; p < P.size(); ++p) {
+          // Leapfrog: x(t+dt) - x(t) = dt v(t+dt/2).
+          const S move = P.velocity[p].norm() * dt_;
+          if (!(move <= max_move_fraction * P.radius[p]))
+            blow_up(p, detail::concat("it moved ", move, " m in one step, more than ",
+                                      max_move_fraction, " x its radius ", P.radius[p], " m"));
+        }
+    }
+    if (!full_scan) return;
+    for (std::size_t p = 0; p < P.size(); ++p)
+      if (!P.position[p].allFinite() || !P.velocity[p].allFinite() || !P.spin[p].allFinite())
+        blow_up(p, "its position, velocity or spin is not finite");
+    for (std::size_t b = 0; b < bonds_.size(); ++b)
+      if (!std::isfinite(bonds_.normal_force[b]))
+        blow_up(bonds_.i[b], detail::concat("bond ", bonds_.id[b], " (particles ", bonds_.i[b], "-",
+                                            bonds_.j[b], ") has the normal force ",
+                                            bonds_.normal_force[b]));
+    const S external = energy_.boundary_work + energy_.gravity_work;
+    const S allowed = S(1.01) * (std::max(external, S(0)) + initial_energy_);
+    if (energy_.kinetic > allowed && energy_.kinetic > S(0)) {
+      std::size_t worst = 0;
+      S most = -1;
+      for (std::size_t p = 0; p < P.size(); ++p) {
+        const S k = P.mass[p] * P.velocity[p].squaredNorm();
+        if (k > most) {
+          most = k;
+          worst = p;
+        }
+      }
+      blow_up(worst, detail::concat("the kinetic energy ", energy_.kinetic,
+                                    " J exceeds the external work done ", external,
+                                    " J (plus the initial stored energy ", initial_energy_,
+                                    " J); this particle is the fastest"));
+    }
+  }
+
+  // --- checkpoints (io/checkpoint.hpp) -------------------------------------------
+  // Every field a bit-identical continuation needs, in a fixed order; the
+  // same code saves (Archive::loading false) and restores. The policies,
+  // the table and the boundaries are not stored: build the Simulation as
+  // for the original run (same particles, table, settings, bonds created,
+  // boundaries added), then load; what does not match is refused. Caches
+  // derived from the stores are rebuilt at the next step.
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar.section("simulation");
+    ar.expect(std::string(typeid(Model).name()), "model type");
+    ar.expect(std::uint32_t(sizeof(S)), "scalar size in bytes");
+    ar.expect(std::uint32_t(sizeof(typename BondLawType::State)), "bond law state size in bytes");
+    ar.expect(std::uint64_t(particles_.size()), "particle count");
+    ar.expect(std::uint64_t(table_.pair_count()), "phase pair count");
+    ar.expect(settings_.local_damping, "local_damping");
+    ar.expect(settings_.time_step_safety, "time_step_safety");
+    ar.expect(settings_.mass_scaling, "mass_scaling");
+    ar.expect(settings_.time_step_target, "time_step_target");
+    ar.expect(settings_.adaptive_time_step, "adaptive_time_step");
+    ar(settings_.verlet_skin);
+    ar.section("particles");
+    auto& P = particles_;
+    ar(P.position); ar(P.velocity); ar(P.spin); ar(P.force); ar(P.torque);
+    ar(P.radius); ar(P.mass); ar(P.inertia); ar(P.phase);
+    ar(particle_id_);
+    ar.section("bonds");
+    auto& B = bonds_;
+    ar(B.id); ar(B.i); ar(B.j); ar(B.pair); ar(B.length0); ar(B.area); ar(B.branch_i);
+    ar(B.shear_displacement); ar(B.state); ar(B.normal_force); ar(B.damage);
+    ar(B.broken);
+    std::uint64_t created = B.created();
+    ar(created);
+    ar(strain_normal_);
+    ar(bond_energy_stale_);
+    ar.section("contacts");
+    auto& C = contacts_;
+    ar(C.i); ar(C.j); ar(C.shear_displacement); ar(C.touching); ar(C.bonded); ar(C.normal_force);
+    ar(C.reference_overlap);
+    ar(built_at_); ar(reordered_at_); ar(moved_bound_); ar(candidates_valid_);
+    ar.section("clock");
+    ar(energy_);
+    ar(dt_); ar(dt_forced_); ar(density_scaled_); ar(bonds_broke_); ar(renew_time_step_);
+    ar(added_mass_fraction_); ar(last_estimate_); ar(estimates_); ar(step_); ar(time_);
+    ar(last_report_); ar(initial_energy_);
+    if constexpr (Archive::loading) {
+      const std::size_t n = P.size(), nb = B.i.size(), nc = C.i.size();
+      bool ok = P.position.size() == n && P.velocity.size() == n && P.spin.size() == n &&
+                P.force.size() == n && P.torque.size() == n && P.mass.size() == n &&
+                P.inertia.size() == n && P.phase.size() == n && particle_id_.size() == n;
+      ok = ok && B.id.size() == nb && B.j.size() == nb && B.pair.size() == nb &&
+           B.length0.size() == nb && B.area.size() == nb && B.branch_i.size() == nb &&
+           B.shear_displacement.size() == nb && B.state.size() == nb &&
+           B.normal_force.size() == nb && B.damage.size() == nb && created >= nb + B.broken.size();
+      ok = ok && C.j.size() == nc && C.shear_displacement.size() == nc && C.touching.size() == nc &&
+           C.bonded.size() == nc && C.normal_force.size() == nc;
+      ok = ok && (built_at_.empty() || built_at_.size() == n);
+      for (std::size_t b = 0; ok && b < nb; ++b)
+        ok = B.i[b] < n && B.j[b] < n && B.pair[b] < table_.pair_count();
+      for (std::size_t c = 0; ok && c < nc; ++c) ok = C.i[c] < n && C.j[c] < n;
+      if (!ok) ar.fail("corrupt: the stored columns of particles, bonds and contacts disagree");
+      B.set_created(std::size_t(created));
+      bond_incidence_valid_ = false;
+      contact_lists_valid_ = false;
+      contact_incidence_valid_ = false;
+      min_radius_ = S(0);
+    }
+  }
 
 private:
+  // The guard's error: the step, the particle and the likely cause.
+  [[noreturn]] void blow_up(std::size_t p, const std::string& what) const {
+    const auto& P = particles_;
+    std::string cause;
+    if (p < P.size()) {
+      std::vector<S> kt, kr;
+      stiffness(kt, kr);
+      S own = std::numeric_limits<S>::infinity();
+      if (kt[p] > S(0)) own = std::min(own, std::sqrt(P.mass[p] / kt[p]));
+      if (kr[p] > S(0)) own = std::min(own, std::sqrt(P.inertia[p] / kr[p]));
+      if (!(dt_ <= own))
+        cause = detail::concat("the time step ", dt_, " s exceeds this particle's critical estimate ",
+                               own, " s (stiffness ", kt[p], " N/m on mass ", P.mass[p],
+                               " kg): time step too large, stiffness too high or mass scaling (",
+                               settings_.mass_scaling, ") too small");
+      else
+        cause = detail::concat("a force too large for one step while the time step ", dt_,
+                               " s is below this particle's critical estimate ", own,
+                               " s: stiffness too high for contacts that formed since the estimate "
+                               "(try adaptive_time_step or a smaller time_step_safety), mass "
+                               "scaling too small, or overlapping particles at the start");
+    }
+    throw Error(detail::concat("numerical blow-up at step ", step_, " (t = ", time_, " s): particle ",
+                               p, p < particle_id_.size() ? detail::concat(" (number ", particle_id_[p], " at the start)") : std::string(),
+                               ": ", what, "; likely cause: ", cause));
+  }
+
   // What a breaking bond leaves for the crack record (filled in the loop,
   // recorded in bond order afterwards).
   struct Breakage {
@@ -1133,6 +1299,9 @@ private:
   bool candidates_valid_ = false;
   std::uint64_t step_ = 0;
   S time_ = S(0);
+  StepReport<S> last_report_{};
+  S initial_energy_ = S(0);
+  mutable S min_radius_ = S(0);
 };
 
 }  // namespace bdem

@@ -23,6 +23,13 @@ struct BrokenBond {
   Vec3<S> position = Vec3<S>::Zero();  // contact point at breakage
   S normal_strain = S(0);              // eps_n at breakage
   S shear_strain = S(0);               // |u_s| / L0 at breakage
+
+  // Checkpoints (io/checkpoint.hpp): field by field (Vec3 is not trivially copyable).
+  template <class Archive>
+  void checkpoint(Archive& a) {
+    a(id); a(i); a(j); a(pair); a(mode); a(step); a(time); a(position);
+    a(normal_strain); a(shear_strain);
+  }
 };
 
 template <class S, class State>
@@ -49,6 +56,8 @@ public:
   bool empty() const { return i.empty(); }
   // Bonds ever created (intact + broken): the range of `id`.
   std::size_t created() const { return created_; }
+  // Restores the creation count of a checkpointed store (ids stay unique).
+  void set_created(std::size_t n) { created_ = n; }
 
   Index add(Index a, Index b, PairIndex k, S l0, S a_bond, S branch) {
     if (a > b) {

@@ -110,6 +110,27 @@ public:
   // Set when the segment changed in the last step (outputs record the turn).
   bool segment_changed() const { return changed_; }
 
+  // Checkpoints (io/checkpoint.hpp): the protocol position (segment, time
+  // in it, cycle), both platens and the reference geometry measured at the
+  // start. The protocol and the settings must be those of the stored run.
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar.section("rig");
+    ar.expect(protocol_.to_text(), "rig protocol");
+    ar.expect(settings_.strain_rate, "rig strain_rate");
+    ar.expect(settings_.area, "rig area");
+    ar.expect(settings_.mantle_band, "rig mantle_band");
+    ar.expect(settings_.mantle_depth, "rig mantle_depth");
+    ar(bottom_); ar(top_);
+    ar(height0_); ar(area0_); ar(axis_); ar(mantle_); ar(mantle_r0_);
+    ar(segment_); ar(cycle_); ar(segment_time_); ar(changed_);
+    if constexpr (Archive::loading) {
+      bool ok = mantle_.size() == mantle_r0_.size() && segment_ <= protocol_.segments.size();
+      for (const Index m : mantle_) ok = ok && m < sim_.particles().size();
+      if (!ok) ar.fail("corrupt: rig state out of range");
+    }
+  }
+
 private:
   static S lowest(const ParticleStore<S>& p) {
     S z = std::numeric_limits<S>::infinity();

@@ -50,6 +50,52 @@ inline ConcreteCompressionTest make_concrete_test(const Packing<double>& packing
   return t;
 }
 
+// What run_protocol keeps between steps: the rows so far and the broken-bond
+// counter. It is part of a checkpoint, so a stopped run can go on exactly
+// where it was (between two steps).
+struct ProtocolRun {
+  std::vector<CurveRow> rows;
+  BrokenBondCounter counter{0};
+  bool started = false;
+
+  template <class Archive>
+  void checkpoint(Archive& a) {
+    a.section("protocol run");
+    a(rows);
+    a(counter);
+    a(started);
+  }
+};
+
+// The pieces of run_protocol, for drivers that checkpoint between steps:
+// protocol_start records the first row (once), protocol_steps steps until
+// the protocol ends or *stop (or `on_step` returns false), protocol_finish
+// records the last row.
+inline void protocol_record(ConcreteCompressionTest& t, ProtocolRun& run,
+                            const std::function<void(const CurveRow&)>& on_record) {
+  run.rows.push_back(sample_curve(*t.sim, *t.rig, run.counter));
+  if (on_record) on_record(run.rows.back());
+}
+inline void protocol_start(ConcreteCompressionTest& t, ProtocolRun& run,
+                           const std::function<void(const CurveRow&)>& on_record = {}) {
+  if (run.started) return;
+  run.counter = BrokenBondCounter(t.sim->table().pair_count());
+  run.started = true;
+  protocol_record(t, run, on_record);
+}
+inline void protocol_steps(ConcreteCompressionTest& t, ProtocolRun& run, std::uint64_t output_every,
+                           const std::function<void(const CurveRow&)>& on_record,
+                           const std::function<bool()>& on_step,
+                           const std::atomic<bool>* stop = nullptr) {
+  auto& sim = *t.sim;
+  auto& rig = *t.rig;
+  while (!rig.finished() && !(stop && *stop)) {
+    sim.step();
+    if (sim.step_count() % output_every == 0 || rig.segment_changed()) protocol_record(t, run, on_record);
+    if (on_step && !on_step()) break;
+  }
+}
+
 // Runs the protocol to its end (or until *stop), sampling a curve row every
 // `output_every` steps, at every segment change and at the end;
 // `on_record` sees each row, `on_step` runs after every step.
@@ -57,22 +103,16 @@ inline std::vector<CurveRow> run_protocol(ConcreteCompressionTest& t, std::uint6
                                           const std::function<void(const CurveRow&)>& on_record = {},
                                           const std::function<void()>& on_step = {},
                                           const std::atomic<bool>* stop = nullptr) {
-  auto& sim = *t.sim;
-  auto& rig = *t.rig;
-  BrokenBondCounter counter(sim.table().pair_count());
-  std::vector<CurveRow> rows;
-  auto record = [&] {
-    rows.push_back(sample_curve(sim, rig, counter));
-    if (on_record) on_record(rows.back());
-  };
-  record();
-  while (!rig.finished() && !(stop && *stop)) {
-    sim.step();
-    if (sim.step_count() % output_every == 0 || rig.segment_changed()) record();
-    if (on_step) on_step();
-  }
-  record();
-  return rows;
+  ProtocolRun run;
+  protocol_start(t, run, on_record);
+  protocol_steps(t, run, output_every, on_record,
+                 [&] {
+                   if (on_step) on_step();
+                   return true;
+                 },
+                 stop);
+  protocol_record(t, run, on_record);
+  return std::move(run.rows);
 }
 
 }  // namespace bdem

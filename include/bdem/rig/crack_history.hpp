@@ -83,6 +83,16 @@ public:
     return n;
   }
 
+  // Checkpoints (io/checkpoint.hpp): states per bond id, events, progress.
+  template <class Archive>
+  void checkpoint(Archive& a) {
+    a.section("crack history");
+    a.expect(threshold_, "crack damage threshold");
+    a(state_);
+    a(events_);
+    a(broken_seen_);
+  }
+
 private:
   double threshold_;
   std::vector<CrackState> state_;

@@ -23,6 +23,16 @@ struct CurveRow {
   double external_work = 0, bond_stored = 0, contact_stored = 0;
   double damage_dissipated = 0, friction_dissipated = 0, damping_dissipated = 0;
   double balance_error = 0;
+
+  // Checkpoints (io/checkpoint.hpp): the rows recorded so far travel with
+  // the state, at full precision (cycles.csv is recomputed from them).
+  template <class Archive>
+  void checkpoint(Archive& a) {
+    a(step); a(time); a(segment); a(cycle); a(strain); a(stress); a(lateral_strain);
+    a(intact_bonds); a(broken); a(contacts); a(kinetic); a(quasi_static); a(external_work);
+    a(bond_stored); a(contact_stored); a(damage_dissipated); a(friction_dissipated);
+    a(damping_dissipated); a(balance_error);
+  }
 };
 
 // Counts broken bonds per (pair, mode) incrementally from the crack record.
@@ -38,6 +48,11 @@ public:
     return counts_;
   }
   const std::vector<std::size_t>& counts() const { return counts_; }
+  template <class Archive>
+  void checkpoint(Archive& a) {
+    a(counts_);
+    a(seen_);
+  }
 
 private:
   std::vector<std::size_t> counts_;

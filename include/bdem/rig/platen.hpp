@@ -94,6 +94,17 @@ public:
     }
   }
 
+  // Checkpoints (io/checkpoint.hpp): position, motion, last measurements
+  // and the per-particle shear history on the platen.
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar.expect(facing_, "platen facing");
+    ar(z_); ar(velocity_); ar(force_); ar(stored_); ar(touching_);
+    ar(shear_); ar(touching_flag_);
+    if constexpr (Archive::loading)
+      if (shear_.size() != touching_flag_.size()) ar.fail("corrupt: platen history columns disagree");
+  }
+
 private:
   static constexpr std::size_t block = 65536;
   static constexpr std::size_t parallel_min_particles = 32768;
