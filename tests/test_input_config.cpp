@@ -1,0 +1,160 @@
+// Malformed JSON parameter files of the drivers (examples/json_config.hpp
+// and the compression drivers' read_config), one class per block: each is
+// refused with a bdem::Error naming the file and the line and column or the
+// key path, and saying what was expected. Needs nlohmann_json (header
+// only); without it the test is skipped (exit 77).
+#if __has_include(<nlohmann/json.hpp>)
+#include "check.hpp"
+
+#include "../examples/compression_driver.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path dir = "test_input_config.d";
+
+std::string write(const std::string& name, const std::string& text) {
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+driver::RunConfig read(const std::string& name, const std::string& text) {
+  driver::RunConfig c;
+  driver::read_config(write(name, text), c);
+  return c;
+}
+
+}  // namespace
+
+int main() {
+  using driver::Json;
+  using driver::ConfigSection;
+
+  std::puts("a valid file with comments reads");
+  {
+    const auto c = read("ok.json", "{ // parameters\n \"run\": {\"damping\": 0.2, \"vtk\": false},\n"
+                                   " \"protocol\": {\"type\": \"monotonic\", \"final_strain\": 0.004}}\n");
+    CHECK(c.damping == 0.2 && !c.vtk && c.protocol.segments.size() == 1);
+  }
+  std::puts("missing file, directory");
+  {
+    CHECK_THROWS_WITH(driver::read_json("no_such_dir/p.json"), "no_such_dir/p.json", "cannot be opened");
+    fs::create_directories(dir / "sub.json");
+    CHECK_THROWS_WITH(driver::read_json((dir / "sub.json").string()), "sub.json", "is a directory");
+  }
+  std::puts("syntax error: file, line and column");
+  {
+    CHECK_THROWS_WITH(read("syntax.json", "{\n  \"run\": {\n    \"damping\": 0.2,\n  }\n}\n"),
+                      "syntax.json:4:3: not valid JSON", "syntax error");
+    CHECK_THROWS_WITH(read("value.json", "{\"run\": {\"damping\": 0.2.1}}"), "value.json:1:", "not valid JSON");
+    CHECK_THROWS_WITH(read("empty.json", ""), "empty.json:1:1: not valid JSON", "unexpected end of input");
+    CHECK_THROWS_WITH(read("nan.json", "{\"run\": {\"damping\": NaN}}"), "nan.json:1:", "not valid JSON");
+  }
+  std::puts("unknown key: its path, and the keys expected there");
+  {
+    CHECK_THROWS_WITH(read("unknown.json", "{\"model\": {\"contact\": {\"yong\": 1e9}}}"),
+                      "unknown.json: unknown key 'model.contact.yong'", "expected one of:", "young");
+    CHECK_THROWS_WITH(read("top.json", "{\"modle\": {}}"), "top.json: unknown key 'modle'", "model");
+  }
+  std::puts("a key given twice (nlohmann alone would keep the last)");
+  CHECK_THROWS_WITH(read("twice.json", "{\"model\": {\"gamma\": 0.3, \"gamma\": 0.5}}"),
+                    "twice.json: key 'model.gamma' is given twice", "expected each key once");
+  std::puts("wrong type: string for a number, number for a section, array element");
+  {
+    CHECK_THROWS_WITH(read("type.json", "{\"run\": {\"damping\": \"0.3\"}}"),
+                      "type.json: key 'run.damping': expected a number, found a string");
+    CHECK_THROWS_WITH(read("section.json", "{\"model\": {\"mortar\": 3}}"),
+                      "section.json: key 'model.mortar': expected an object", "found an integer");
+    CHECK_THROWS_WITH(read("array.json", "{\"protocol\": {\"type\": \"cyclic\", \"multiples\": [0.5, \"1\"]}}"),
+                      "array.json: key 'protocol.multiples[1]': expected a number, found a string");
+    CHECK_THROWS_WITH(read("bool.json", "{\"run\": {\"vtk\": 1}}"), "key 'run.vtk': expected true or false");
+    CHECK_THROWS_WITH(read("int.json", "{\"run\": {\"output_every\": 10.5}}"),
+                      "key 'run.output_every': expected an integer, found a number");
+    CHECK_THROWS_WITH(read("toplevel.json", "[1, 2]"), "toplevel.json: the top level: expected an object",
+                      "found an array");
+  }
+  std::puts("integer too large for the reader");
+  CHECK_THROWS_WITH(read("big.json", "{\"run\": {\"output_every\": 18446744073709551615}}"),
+                    "key 'run.output_every': expected an integer <=");
+  std::puts("a choice outside its list");
+  {
+    CHECK_THROWS_WITH(read("preset.json", "{\"packing\": {\"preset\": \"huge\"}}"),
+                      "key 'packing.preset': expected \"default\" or \"paper\"");
+    CHECK_THROWS_WITH(read("ptype.json", "{\"protocol\": {\"type\": \"sine\"}}"),
+                      "key 'protocol.type': expected \"cyclic\", \"monotonic\" or \"file\"");
+    CHECK_THROWS_WITH(read("soft.json", "{\"model\": {\"itz\": {\"softening\": \"cubic\"}}}"),
+                      "key 'model.itz.softening'", "\"linear\" or \"exponential\"");
+  }
+  std::puts("out of range through the model's checks: negative Young's modulus, friction < 0, gamma <= 0");
+  {
+    CHECK_THROWS_WITH(read("young.json", "{\"model\": {\"contact\": {\"young\": -30e9}}}"), "young",
+                      "-30000000000");
+    CHECK_THROWS_WITH(read("friction.json", "{\"model\": {\"platen\": {\"friction\": -0.1}}}"), "friction",
+                      "-0.1");
+    CHECK_THROWS_WITH(read("gamma.json", "{\"model\": {\"gamma\": 0}}"), "gamma", "= 0");
+    CHECK_THROWS_WITH(read("rho.json", "{\"model\": {\"mortar\": {\"rho_c\": 1.5}}}"), "rho_c", "1.5");
+    CHECK_THROWS_WITH(read("every.json", "{\"run\": {\"output_every\": 0}}"), "key 'run.output_every'",
+                      ">= 1");
+    CHECK_THROWS_WITH(read("eps.json", "{\"protocol\": {\"type\": \"monotonic\", \"final_strain\": -0.01}}"),
+                      "monotonic protocol", "-0.01");
+  }
+  std::puts("range checks of the reader itself: the file, the key path, the value, the interval");
+  {
+    const std::string name = "range.json";
+    const Json j = driver::parse_json_text(
+        "{\"contact\": {\"young\": -1e9, \"friction\": -0.1}, \"gamma\": 0, \"damping\": 1.0, "
+        "\"every\": -2}",
+        name);
+    ConfigSection root(j, name, "");
+    auto contact = root.section("contact");
+    CHECK_THROWS_WITH(contact.number("young", 1e9, driver::positive()),
+                      "range.json: key 'contact.young' = -1000000000: expected a number in (0, inf)");
+    CHECK_THROWS_WITH(contact.number("friction", 0.5, driver::non_negative()),
+                      "key 'contact.friction' = -0.10000000000000001", "[0, inf)");
+    CHECK_THROWS_WITH(root.number("gamma", 0.3, driver::positive()), "key 'gamma' = 0", "(0, inf)");
+    CHECK_THROWS_WITH(root.number("damping", 0.3, driver::half_open(0, 1)), "key 'damping' = 1",
+                      "a number in [0, 1)");
+    CHECK_THROWS_WITH(root.integer("every", 1, 1, 1000000), "key 'every' = -2", "an integer in [1, 1000000]");
+    CHECK(root.number("absent", 0.25, driver::half_open(0, 1)) == 0.25);
+  }
+  std::puts("protocol file named by the parameter file: missing, malformed");
+  {
+    CHECK_THROWS_WITH(read("pfile.json", "{\"protocol\": {\"type\": \"file\", \"file\": \"nope.txt\"}}"),
+                      "protocol file", "nope.txt", "cannot be opened");
+    write("bad_protocol.txt", "load_to_strain 0.002\nload_to_strain 0.001\n");
+    CHECK_THROWS_WITH(read("pfile2.json", "{\"protocol\": {\"type\": \"file\", \"file\": \"bad_protocol.txt\"}}"),
+                      "bad_protocol.txt:2:", "must exceed the previous one");
+    CHECK_THROWS_WITH(read("pfile3.json", "{\"protocol\": {\"type\": \"file\"}}"), "key 'protocol.file'",
+                      "the protocol file name");
+  }
+  std::puts("missing packing file: named with the folder of the parameter file");
+  {
+    const auto c = read("packing.json", "{\"packing\": {\"file\": \"missing_packing.txt\"}}");
+    CHECK(check::contains(c.packing_file, "test_input_config.d"));
+    CHECK_THROWS_WITH(driver::load_packing(c, false), "test_input_config.d", "missing_packing.txt",
+                      "cannot open for reading");
+  }
+  std::puts("the shipped parameter files read");
+  for (const auto& e : fs::directory_iterator(fs::path(__FILE__).parent_path() / ".." / "examples" / "configs"))
+    if (e.path().extension() == ".json") {
+      driver::RunConfig c;
+      driver::read_config(e.path().string(), c);
+      std::printf("  %s: %zu protocol segments\n", e.path().filename().c_str(), c.protocol.segments.size());
+    }
+  fs::remove_all(dir);
+  return check::report("test_input_config");
+}
+#else
+#include <cstdio>
+int main() {
+  std::puts("test_input_config: nlohmann_json not found, skipped");
+  return 77;
+}
+#endif
