@@ -26,8 +26,10 @@
 #include <bdem/core/error.hpp>
 #include <bdem/core/vector.hpp>
 
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <string>
