@@ -8,6 +8,7 @@
 
 #include <bdem/calibrate/targets.hpp>
 #include <bdem/concrete.hpp>
+#include <bdem/io/checkpoint.hpp>
 #include <bdem/io/csv.hpp>
 #include <bdem/io/packing_text.hpp>
 #include <bdem/io/vtk.hpp>
@@ -52,6 +53,14 @@ struct RunConfig {
   double damping = 0.3, mass_scaling = 1, strain_rate = 0.1, time_step_safety = 0.3;
   long output_every = 100;
   bool vtk = true;
+  // Checkpoints (docs/RELIABILITY.md): every this many steps (0: not by
+  // steps) and every this many minutes of wall time (0: not by time); also
+  // on SIGINT/SIGTERM and at a guard trip.
+  long checkpoint_every = 0;
+  double checkpoint_minutes = 10;
+  // Guard: a particle that moves more than this fraction of its radius in
+  // one step stops the run (0: off).
+  double guard_max_move = 0.5;
   double eps_c = 0.0022;               // nominal strain at peak: protocol and VTK frames
   bdem::Protocol protocol;
   std::string config_text;             // the parameter file as read, for the summary
@@ -128,6 +137,14 @@ inline void read_config(const std::string& path, RunConfig& c) {
     c.output_every = s.integer("output_every", c.output_every);
     if (c.output_every < 1) s.fail("output_every", "an integer >= 1");
     c.vtk = s.boolean("vtk", c.vtk);
+    c.checkpoint_every = s.integer("checkpoint_every", c.checkpoint_every);
+    if (c.checkpoint_every < 0) s.fail("checkpoint_every", "an integer >= 0 (steps; 0: off)");
+    c.checkpoint_minutes = s.number("checkpoint_minutes", c.checkpoint_minutes);
+    if (!(c.checkpoint_minutes >= 0) || !std::isfinite(c.checkpoint_minutes))
+      s.fail("checkpoint_minutes", "a number >= 0 (minutes; 0: off)");
+    c.guard_max_move = s.number("guard_max_move", c.guard_max_move);
+    if (!(c.guard_max_move >= 0) || !std::isfinite(c.guard_max_move))
+      s.fail("guard_max_move", "a number >= 0 (fraction of the radius; 0: off)");
   }
   {
     auto s = root.section("protocol");
@@ -180,7 +197,9 @@ inline Json config_json(const RunConfig& c, bool cyclic, const std::vector<doubl
                     {"mortar_density", c.model.mortar_density}};
   j["run"] = Json{{"damping", c.damping}, {"mass_scaling", c.mass_scaling},
                   {"strain_rate", c.strain_rate}, {"time_step_safety", c.time_step_safety},
-                  {"output_every", c.output_every}, {"vtk", c.vtk}};
+                  {"output_every", c.output_every}, {"vtk", c.vtk},
+                  {"checkpoint_every", c.checkpoint_every}, {"checkpoint_minutes", c.checkpoint_minutes},
+                  {"guard_max_move", c.guard_max_move}};
   if (cyclic)
     j["protocol"] = Json{{"type", "cyclic"}, {"eps_c", c.eps_c}, {"multiples", multiples}, {"sigma_min", sigma_min}};
   else
@@ -192,18 +211,24 @@ struct Options {
   std::string config, out = "out", packing;
   int threads = 0;
   bool paper = false;
+  std::string resume;  // --resume DIR: continue the run stopped in DIR
+  bool out_given = false;
 };
 
 inline void usage(const char* program, bool cyclic) {
   std::printf(
       "usage: %s [--config FILE.json] [--out DIR] [--threads N] [--packing FILE] [--preset paper]\n"
+      "       %s --resume DIR [--threads N]\n"
       "  Runs a %s compression test of a concrete cylinder between rigid platens.\n"
       "  --config   parameter file (JSON); default: examples/configs/%s_default.json\n"
-      "  --out      output folder (default: out)\n"
+      "  --out      output folder (default: out); the run works in DIR/in_progress and\n"
+      "             replaces the outputs in DIR only when it ends or is stopped\n"
       "  --threads  OpenMP threads (default: all)\n"
       "  --packing  packing file (overrides the parameter file)\n"
-      "  --preset paper  the full-size 100 x 200 mm sample (hours of run time)\n",
-      program, cyclic ? "cyclic" : "monotonic", cyclic ? "cyclic" : "monotonic");
+      "  --preset paper  the full-size 100 x 200 mm sample (hours of run time)\n"
+      "  --resume   continue the run stopped (Ctrl-C, kill, crash) in DIR from its last\n"
+      "             checkpoint, with the configuration stored there\n",
+      program, program, cyclic ? "cyclic" : "monotonic", cyclic ? "cyclic" : "monotonic");
 }
 
 inline Options parse_options(int argc, char** argv, bool cyclic) {
@@ -215,8 +240,11 @@ inline Options parse_options(int argc, char** argv, bool cyclic) {
       return argv[++k];
     };
     if (a == "--config") o.config = value();
-    else if (a == "--out") o.out = value();
-    else if (a == "--packing") o.packing = value();
+    else if (a == "--out") {
+      o.out = value();
+      o.out_given = true;
+    } else if (a == "--packing") o.packing = value();
+    else if (a == "--resume") o.resume = value();
     else if (a == "--threads") {
       const std::string v = value();
       try { o.threads = std::stoi(v); } catch (...) { o.threads = -1; }
@@ -231,6 +259,15 @@ inline Options parse_options(int argc, char** argv, bool cyclic) {
     } else {
       throw bdem::Error("unknown option '" + a + "' (see --help)");
     }
+  }
+  if (!o.resume.empty()) {
+    if (!o.config.empty() || !o.packing.empty() || o.paper)
+      throw bdem::Error("option --resume " + o.resume +
+                        ": continues with the configuration stored in the run folder; drop "
+                        "--config, --packing and --preset");
+    if (o.out_given && fs::path(o.out) != fs::path(o.resume))
+      throw bdem::Error("option --resume " + o.resume + ": the outputs stay in that folder; drop --out " + o.out);
+    o.out = o.resume;
   }
   return o;
 }
@@ -309,53 +346,103 @@ inline bdem::ConcreteCompressionTest make_test(const RunConfig& cfg, const bdem:
   return bdem::make_concrete_test(packing, model, cfg.protocol, test_settings(cfg));
 }
 
-// run_protocol with a progress line (ETA) every 2 s and Ctrl-C handling.
-inline std::vector<bdem::CurveRow> run_with_progress(bdem::ConcreteCompressionTest& t, const RunConfig& cfg,
-                                                     const std::function<void(const bdem::CurveRow&)>& on_record,
-                                                     const std::function<void()>& on_step) {
-  auto& sim = *t.sim;
-  auto& rig = *t.rig;
-  const auto start = std::chrono::steady_clock::now();
-  auto last_print = start;
-  double seg_strain = 0, seg_stress = 0, last_qs = 0;
-  std::size_t seg = 0;
-  auto record = [&](const bdem::CurveRow& row) {
-    last_qs = row.quasi_static;
-    if (on_record) on_record(row);
-  };
-  auto step = [&] {
-    if (rig.segment_changed()) {
-      seg = rig.segment();
-      seg_strain = rig.strain();
-      seg_stress = rig.stress();
-    }
-    if (on_step) on_step();
-    if ((sim.step_count() & 255) != 0) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_print < std::chrono::seconds(2)) return;
-    last_print = now;
-    const double f = protocol_progress(rig.protocol(), seg, rig.strain(), rig.stress(), seg_strain, seg_stress);
-    const double elapsed = std::chrono::duration<double>(now - start).count();
-    const double eta = f > 1e-6 ? elapsed * (1 - f) / f : 0;
-    std::printf("\rstep %llu  segment %zu/%zu  strain %.3e  stress %6.2f MPa  broken %zu  "
-                "KE/E %.1e  %4.1f %%  ETA %.0f s   ",
-                (unsigned long long)sim.step_count(), seg + 1, rig.protocol().segments.size(),
-                rig.strain(), rig.stress() / 1e6, sim.bonds().broken.size(), last_qs, 100 * f, eta);
-    std::fflush(stdout);
-  };
-  auto rows = bdem::run_protocol(t, std::uint64_t(cfg.output_every), record, step, &stop_requested);
-  std::printf("\n");
-  return rows;
+// The folder a run works in (DIR/in_progress): everything is written there
+// and copied into DIR when the run ends or is stopped, so a run that fails
+// (a guard trip, a crash, kill -9) leaves the outputs of the previous run
+// in DIR as they were.
+inline fs::path work_folder(const fs::path& out) { return out / "in_progress"; }
+
+// Copies `from` to `to` atomically (temporary + rename); VTK frames, never
+// rewritten in place, are hard-linked instead when the file system allows.
+inline void publish_file(const fs::path& from, const fs::path& to, bool link) {
+  const fs::path tmp = to.string() + ".tmp";
+  std::error_code ec;
+  fs::remove(tmp, ec);
+  if (!link || (fs::create_hard_link(from, tmp, ec), ec)) {
+    ec.clear();
+    fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw bdem::Error(from.string() + ": cannot copy to " + tmp.string() + ": " + ec.message());
+  }
+  fs::rename(tmp, to, ec);
+  if (ec) throw bdem::Error(tmp.string() + ": cannot rename to " + to.string() + ": " + ec.message());
 }
+
+// The outputs of the work folder replace those of DIR (the restart files
+// stay in the work folder only).
+inline void publish(const fs::path& work, const fs::path& out) {
+  static const std::vector<std::string> restart_files{"run_config.json", "packing.txt", "checkpoint.bin",
+                                                      "checkpoint_at_failure.bin"};
+  for (const auto& e : fs::directory_iterator(work)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || name.ends_with(".tmp") ||
+        std::find(restart_files.begin(), restart_files.end(), name) != restart_files.end())
+      continue;
+    publish_file(e.path(), out / name, false);
+  }
+  // The frames: a new folder, swapped in for the old one.
+  const fs::path fresh = out / "vtk.new", old = out / "vtk.old";
+  std::error_code ec;
+  fs::remove_all(fresh, ec);
+  fs::remove_all(old, ec);
+  fs::create_directories(fresh);
+  if (fs::exists(work / "vtk"))
+    for (const auto& e : fs::directory_iterator(work / "vtk"))
+      if (e.is_regular_file() && !e.path().filename().string().ends_with(".tmp"))
+        publish_file(e.path(), fresh / e.path().filename(), true);
+  if (fs::exists(out / "vtk")) fs::rename(out / "vtk", old);
+  fs::rename(fresh, out / "vtk");
+  fs::remove_all(old, ec);
+}
+
+// The parameter file stored in the work folder: everything the run needs,
+// with the packing and the protocol as files beside it.
+inline Json stored_config_json(const RunConfig& cfg) {
+  Json j = config_json(cfg, false, {}, 0, 0);
+  j["packing"] = Json{{"file", "packing.txt"}};
+  j["protocol"] = Json{{"type", "file"}, {"file", "protocol.txt"}, {"eps_c", cfg.eps_c}};
+  return j;
+}
+
+// What the driver itself keeps between steps, in the checkpoint after the
+// Simulation and the rig.
+struct DriverState {
+  std::string config;  // the stored parameter file's text (must match at resume)
+  bdem::ProtocolRun run;
+  bdem::CrackHistory cracks;
+  std::uint64_t events_written = 0, frame = 0, next_frame = 0, bonds0 = 0;
+  double envelope = 0, wall_seconds = 0;
+  std::vector<double> frame_times;
+  std::vector<std::string> frame_files;
+  std::vector<bdem::Index> initial_counts;
+  std::uint64_t curve_bytes = 0, events_bytes = 0;  // output file lengths at the checkpoint
+
+  template <class Archive>
+  void checkpoint(Archive& a) {
+    a.section("driver");
+    a.expect(config, "stored parameter file");
+    a(run);
+    a(cracks);
+    a(events_written); a(frame); a(next_frame); a(bonds0); a(envelope); a(wall_seconds);
+    a(frame_times); a(frame_files); a(initial_counts); a(curve_bytes); a(events_bytes);
+  }
+};
 
 inline int run(int argc, char** argv, bool cyclic) {
   const auto wall_start = std::chrono::steady_clock::now();
   const Options opt = parse_options(argc, argv, cyclic);
+  const bool resuming = !opt.resume.empty();
+  const fs::path out = opt.out, work = work_folder(out);
   RunConfig cfg;
   // Built-in defaults: the reference concrete (MODEL.md 7).
   cfg.protocol = cyclic ? bdem::Protocol::cyclic(cfg.eps_c, {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}, 0.5e6)
                         : bdem::Protocol::monotonic(3.0 * cfg.eps_c);
   std::string config = opt.config;
+  if (resuming) {
+    config = (work / "run_config.json").string();
+    if (!fs::exists(config))
+      throw bdem::Error(opt.resume + ": no run to resume (no " + config +
+                        "; a run that ended normally leaves none)");
+  }
 #if defined(BDEM_EXAMPLES_CONFIG_DIR)
   // The shipped, calibrated parameter file is the default.
   if (config.empty()) {
@@ -376,13 +463,49 @@ inline int run(int argc, char** argv, bool cyclic) {
 #else
   const int threads = 1;
 #endif
-  const fs::path out = opt.out;
-  fs::create_directories(out / "vtk");
 
+  // Every input is read and checked before the output folder is touched.
   const auto packing = load_packing(cfg, true);
   auto test = make_test(cfg, packing, cfg.model);
   auto& sim = *test.sim;
   auto& rig = *test.rig;
+  const std::string stored_config = stored_config_json(cfg).dump(2) + "\n";
+  DriverState d;
+  d.config = resuming ? std::string() : stored_config;
+  const fs::path checkpoint_file = work / "checkpoint.bin";
+  bool restored = false;
+  if (resuming) {
+    // The stored file as read back must be what this run stores again.
+    std::ifstream in(config, std::ios::binary);
+    d.config.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (d.config != stored_config)
+      throw bdem::Error(config + ": was edited since the run started; --resume needs it as written");
+    if (fs::exists(checkpoint_file)) {
+      auto reader = bdem::CheckpointReader::open(checkpoint_file);
+      sim.checkpoint(reader);
+      rig.checkpoint(reader);
+      reader(d);
+      reader.finish();
+      restored = true;
+      for (const auto& [name, bytes] : {std::pair{"curve.csv", d.curve_bytes}, std::pair{"crack_events.csv", d.events_bytes}}) {
+        std::error_code ec;
+        const auto have = fs::file_size(work / name, ec);
+        if (ec || have < bytes)
+          throw bdem::Error(bdem::detail::concat((work / name).string(), ": ", ec ? 0 : have,
+                                                 " bytes, the checkpoint needs its first ", bytes,
+                                                 " (not the outputs of this checkpoint)"));
+      }
+      std::printf("resumed: %s at step %llu (t = %.6g s, segment %zu, %zu curve rows)\n",
+                  checkpoint_file.c_str(), (unsigned long long)sim.step_count(), sim.time(),
+                  rig.segment() + 1, d.run.rows.size());
+    } else {
+      std::printf("resume: no checkpoint in %s yet, starting the stored run over\n", work.c_str());
+    }
+  }
+  if (!restored) {
+    d.bonds0 = test.bonds0;
+    d.initial_counts = bdem::bond_counts(sim.particles().size(), sim.bonds());
+  }
   const double dt = sim.time_step();
   std::size_t per_phase[2] = {0, 0};
   for (auto ph : sim.particles().phase) ++per_phase[ph];
@@ -390,49 +513,77 @@ inline int run(int argc, char** argv, bool cyclic) {
   std::vector<std::size_t> bonds_per_pair(sim.table().pair_count(), 0);
   for (auto k : sim.bonds().pair) ++bonds_per_pair[k];
   const std::size_t itz = bonds_per_pair[sim.table().pair(0, 1)], mm = bonds_per_pair[sim.table().pair(1, 1)];
-  std::printf("sample: %zu aggregate + %zu mortar particles, %zu bonds (%zu ITZ, %zu MM), "
+  std::printf("sample: %zu aggregate + %zu mortar particles, %zu bonds (%zu ITZ, %zu MM%s), "
               "H0 %.4g m, A0 %.4g m^2\n",
-              per_phase[0], per_phase[1], test.bonds0, itz, mm, rig.height0(), rig.area0());
+              per_phase[0], per_phase[1], std::size_t(d.bonds0), itz, mm, restored ? " intact now" : "",
+              rig.height0(), rig.area0());
   std::printf("run: dt %.3g s (safety %.2g, mass scaling %.3g), strain rate %.3g /s, damping %.2g, "
               "%d thread(s), %zu protocol segments\n",
               dt, cfg.time_step_safety, cfg.mass_scaling, cfg.strain_rate, cfg.damping, threads,
               cfg.protocol.segments.size());
   std::fflush(stdout);
 
+  // The work folder: a fresh run replaces a stale one; a resumed run cuts
+  // its outputs back to the checkpoint.
+  if (!resuming) {
+    std::error_code ec;
+    fs::remove_all(work, ec);
+    fs::create_directories(work / "vtk");
+    if (!cfg.packing_file.empty())
+      fs::copy_file(cfg.packing_file, work / "packing.txt", fs::copy_options::overwrite_existing);
+    else
+      bdem::write_packing_text((work / "packing.txt").string(), packing);
+    bdem::write_file_atomically(work / "protocol.txt", cfg.protocol.to_text());
+    bdem::write_file_atomically(work / "run_config.json", stored_config);
+  } else {
+    fs::create_directories(work / "vtk");
+    if (restored) {
+      fs::resize_file(work / "curve.csv", d.curve_bytes);
+      fs::resize_file(work / "crack_events.csv", d.events_bytes);
+    }
+    // Frames written after the checkpoint are written again.
+    for (const auto& e : fs::directory_iterator(work / "vtk")) {
+      const std::string name = e.path().filename().string();
+      char* end = nullptr;
+      const unsigned long long k = std::strtoull(name.c_str(), &end, 10);
+      if (end != name.c_str() && *end == '_' && (!restored || k >= d.frame)) fs::remove(e.path());
+    }
+  }
+
   // Outputs.
-  bdem::CsvWriter curve(out / "curve.csv", bdem::curve_columns(names));
-  bdem::CsvWriter events(out / "crack_events.csv",
-                         {"bond", "i", "j", "phase_pair", "from", "to", "step", "cycle", "strain"});
-  {
+  bdem::CsvOptions append;
+  append.append = restored;
+  bdem::CsvWriter curve(work / "curve.csv", bdem::curve_columns(names), append);
+  bdem::CsvWriter events(work / "crack_events.csv",
+                         {"bond", "i", "j", "phase_pair", "from", "to", "step", "cycle", "strain"}, append);
+  if (!restored) {
     std::string legend = "phase_pair:";
     for (std::size_t k = 0; k < names.size(); ++k) legend += " " + std::to_string(k) + " " + names[k];
     legend += "; states: 0 intact, 1 open, 2 closed, 3 reopened, 4 broken";
     events.comment(legend);
   }
-  { std::ofstream(out / "protocol.txt") << cfg.protocol.to_text(); }
-  bdem::CrackHistory cracks;
-  bdem::PvdSeries series(out / "series.pvd");
-  const auto initial_counts = bdem::bond_counts(sim.particles().size(), sim.bonds());
-  int frame = 0;
+  bdem::PvdSeries series(work / "series.pvd");
+  for (std::size_t k = 0; k < d.frame_files.size(); ++k) series.add(d.frame_times[k], d.frame_files[k]);
   auto write_frame = [&](const std::string& label) {
     if (!cfg.vtk) return;
-    const std::string stem = "vtk/" + std::to_string(frame++) + "_" + label;
-    const auto damage = bdem::particle_damage(sim.bonds(), std::span<const bdem::Index>(initial_counts));
-    const auto states = cracks.states_of(sim.bonds());
-    bdem::write_particles_vtu(out / (stem + "_particles.vtu"), sim.particles(), std::span<const double>(damage));
-    bdem::write_bonds_vtu(out / (stem + "_bonds.vtu"), sim.particles(), sim.bonds(),
+    const std::string stem = "vtk/" + std::to_string(d.frame++) + "_" + label;
+    const auto damage = bdem::particle_damage(sim.bonds(), std::span<const bdem::Index>(d.initial_counts));
+    const auto states = d.cracks.states_of(sim.bonds());
+    bdem::write_particles_vtu(work / (stem + "_particles.vtu"), sim.particles(), std::span<const double>(damage));
+    bdem::write_bonds_vtu(work / (stem + "_bonds.vtu"), sim.particles(), sim.bonds(),
                           std::span<const std::uint8_t>(states), std::span<const std::string>(names));
-    bdem::write_broken_bonds_vtu(out / (stem + "_broken.vtu"), sim.bonds().broken,
+    bdem::write_broken_bonds_vtu(work / (stem + "_broken.vtu"), sim.bonds().broken,
                                  std::span<const std::string>(names));
-    bdem::write_contacts_vtu(out / (stem + "_contacts.vtu"), sim.particles(), sim.contacts());
+    bdem::write_contacts_vtu(work / (stem + "_contacts.vtu"), sim.particles(), sim.contacts());
     series.add(sim.time(), stem + "_particles.vtu");
+    d.frame_times.push_back(sim.time());
+    d.frame_files.push_back(stem + "_particles.vtu");
   };
-  std::size_t events_written = 0;
   auto on_record = [&](const bdem::CurveRow& row) {
     curve.row(std::span<const double>(bdem::curve_values(row)));
-    cracks.update(sim.bonds(), sim.step_count(), rig.cycle(), rig.strain());
-    for (; events_written < cracks.events().size(); ++events_written) {
-      const auto& e = cracks.events()[events_written];
+    d.cracks.update(sim.bonds(), sim.step_count(), rig.cycle(), rig.strain());
+    for (; d.events_written < d.cracks.events().size(); ++d.events_written) {
+      const auto& e = d.cracks.events()[d.events_written];
       events.row({bdem::CsvCell(std::uint64_t(e.bond)), bdem::CsvCell(std::uint64_t(e.i)),
                   bdem::CsvCell(std::uint64_t(e.j)), bdem::CsvCell(std::uint64_t(e.pair)),
                   bdem::CsvCell(std::uint64_t(e.from)), bdem::CsvCell(std::uint64_t(e.to)),
@@ -440,27 +591,100 @@ inline int run(int argc, char** argv, bool cyclic) {
                   bdem::CsvCell(e.strain)});
     }
   };
+  const double wall_before = d.wall_seconds;
+  auto wall_now = [&] {
+    return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  // The whole state, between two steps, to `file` (atomically).
+  auto save = [&](const fs::path& file) {
+    curve.flush();
+    events.flush();
+    d.curve_bytes = fs::file_size(work / "curve.csv");
+    d.events_bytes = fs::file_size(work / "crack_events.csv");
+    d.wall_seconds = wall_now();
+    bdem::CheckpointWriter w;
+    sim.checkpoint(w);
+    rig.checkpoint(w);
+    w(d);
+    bdem::write_checkpoint_file(file, w);
+  };
   // VTK frames on the envelope at these multiples of the nominal eps_c.
   const std::vector<double> frame_strains{0.5, 1.0, 1.5, 2.0, 3.0};
-  std::size_t next_frame = 0;
-  double envelope = 0;
+  const std::uint64_t output_every = std::uint64_t(cfg.output_every);
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  auto last_print = last_checkpoint;
+  double seg_strain = rig.strain(), seg_stress = rig.stress();
+  std::size_t seg = rig.segment();
   auto on_step = [&] {
+    sim.check_numerics(cfg.guard_max_move, sim.step_count() % output_every == 0);
     const double strain = rig.strain();
-    envelope = std::max(envelope, strain);
-    if (next_frame < frame_strains.size() && strain >= frame_strains[next_frame] * cfg.eps_c &&
-        strain >= envelope) {
+    d.envelope = std::max(d.envelope, strain);
+    if (d.next_frame < frame_strains.size() && strain >= frame_strains[d.next_frame] * cfg.eps_c &&
+        strain >= d.envelope) {
       char label[32];
-      std::snprintf(label, sizeof label, "eps%.1f", frame_strains[next_frame]);
+      std::snprintf(label, sizeof label, "eps%.1f", frame_strains[d.next_frame]);
       write_frame(label);
-      ++next_frame;
+      series.write();
+      ++d.next_frame;
     }
+    if (rig.segment_changed()) {
+      seg = rig.segment();
+      seg_strain = rig.strain();
+      seg_stress = rig.stress();
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if ((cfg.checkpoint_every > 0 && sim.step_count() % std::uint64_t(cfg.checkpoint_every) == 0) ||
+        (cfg.checkpoint_minutes > 0 && (sim.step_count() & 63) == 0 &&
+         now - last_checkpoint >= std::chrono::duration<double>(60 * cfg.checkpoint_minutes))) {
+      save(checkpoint_file);
+      last_checkpoint = std::chrono::steady_clock::now();
+    }
+    if ((sim.step_count() & 255) != 0 || now - last_print < std::chrono::seconds(2)) return true;
+    last_print = now;
+    const double f = protocol_progress(rig.protocol(), seg, rig.strain(), rig.stress(), seg_strain, seg_stress);
+    const double elapsed = std::chrono::duration<double>(now - wall_start).count();
+    const double eta = f > 1e-6 ? elapsed * (1 - f) / f : 0;
+    const double qs = d.run.rows.empty() ? 0 : d.run.rows.back().quasi_static;
+    std::printf("\rstep %llu  segment %zu/%zu  strain %.3e  stress %6.2f MPa  broken %zu  "
+                "KE/E %.1e  %4.1f %%  ETA %.0f s   ",
+                (unsigned long long)sim.step_count(), seg + 1, rig.protocol().segments.size(),
+                rig.strain(), rig.stress() / 1e6, sim.bonds().broken.size(), qs, 100 * f, eta);
+    std::fflush(stdout);
+    return true;
   };
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  write_frame("initial");
-  const auto rows = run_with_progress(test, cfg, on_record, on_step);
+  if (!restored) {
+    write_frame("initial");
+    series.write();
+  }
+  try {
+    bdem::protocol_start(test, d.run, on_record);
+    bdem::protocol_steps(test, d.run, output_every, on_record, on_step, &stop_requested);
+  } catch (const bdem::Error& e) {
+    // A guard trip (or a failed write): the state as it is, for a look in
+    // ParaView and in the checkpoint; DIR's outputs stay those of before.
+    std::printf("\n");
+    std::string saved;
+    try {
+      save(work / "checkpoint_at_failure.bin");
+      saved = " State at the failure: " + (work / "checkpoint_at_failure.bin").string();
+    } catch (const bdem::Error&) {}
+    try {
+      write_frame("failure");
+      series.write();
+      saved += ", VTK frame " + d.frame_files.back();
+    } catch (const bdem::Error&) {}
+    throw bdem::Error(std::string(e.what()) + "." + saved + " (last checkpoint: " +
+                      checkpoint_file.string() + "; the outputs in " + out.string() +
+                      " are those of the previous run)");
+  }
+  std::printf("\n");
   const bool interrupted = !rig.finished();
+  if (interrupted) save(checkpoint_file);  // before the last row: the resumed run continues from here
+  bdem::protocol_record(test, d.run, on_record);
+  const auto& rows = d.run.rows;
   write_frame(interrupted ? "interrupted" : "final");
   series.write();
   curve.close();
@@ -468,8 +692,10 @@ inline int run(int argc, char** argv, bool cyclic) {
 
   const auto cycles = bdem::analyse_cycles(rows);
   {
-    bdem::CsvWriter cw(out / "cycles.csv", bdem::cycle_columns());
+    bdem::CsvWriter cw(work / "cycles.csv.part", bdem::cycle_columns());
     for (const auto& c : cycles) cw.row(std::span<const double>(bdem::cycle_values(c)));
+    cw.close();
+    fs::rename(work / "cycles.csv.part", work / "cycles.csv");
   }
   const auto props = bdem::monotonic_response(rows);
   double worst_balance = 0, worst_qs = 0;
@@ -478,7 +704,7 @@ inline int run(int argc, char** argv, bool cyclic) {
       worst_balance = std::max(worst_balance, std::abs(r.balance_error) / r.external_work);
     if (r.strain > 0.2 * cfg.eps_c) worst_qs = std::max(worst_qs, r.quasi_static);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall = wall_now();
   {
     Json s;
     s["program"] = cyclic ? "cyclic_compression" : "monotonic_compression";
@@ -486,7 +712,7 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["particles"] = sim.particles().size();
     s["aggregate_particles"] = per_phase[0];
     s["mortar_particles"] = per_phase[1];
-    s["bonds"] = test.bonds0;
+    s["bonds"] = d.bonds0;
     s["bonds_ITZ"] = itz;
     s["bonds_MM"] = mm;
     s["bonds_broken"] = sim.bonds().broken.size();
@@ -497,6 +723,7 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["damping"] = cfg.damping;
     s["threads"] = threads;
     s["wall_time_s"] = wall;
+    s["resumed"] = resuming;
     s["height"] = rig.height0();
     s["area"] = rig.area0();
     s["E"] = props.E;
@@ -510,15 +737,19 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["quasi_static_indicator_max"] = worst_qs;
     s["packing"] = cfg.packing_file.empty() ? "generated:" + cfg.packing_preset : cfg.packing_file;
     s["config_file"] = config.empty() ? std::string("built-in defaults") : config;
-    s["config"] = config.empty() ? Json("built-in defaults") : Json::parse(cfg.config_text);
-    std::ofstream(out / "summary.json") << s.dump(2) << '\n';
+    s["config"] = Json::parse(stored_config);
+    bdem::write_file_atomically(work / "summary.json", s.dump(2) + "\n");
   }
-  write_gnuplot(out, cyclic);
+  write_gnuplot(work, cyclic);
+  publish(work, out);
+  if (!interrupted) fs::remove_all(work);
   std::printf("%s: %llu steps in %.1f s (%.3g particle-steps/s); E %.2f GPa, nu %.3f, f_c %.2f MPa, "
               "eps_c %.3e; %zu cycles; energy balance error <= %.2g %%; outputs in %s\n",
               interrupted ? "interrupted" : "done", (unsigned long long)sim.step_count(), wall,
               double(sim.step_count()) * double(sim.particles().size()) / wall, props.E / 1e9,
               props.nu, props.f_c / 1e6, props.eps_c, cycles.size(), 100 * worst_balance, out.c_str());
+  if (interrupted)
+    std::printf("continue with: %s --resume %s\n", argv[0], out.c_str());
   return interrupted ? 130 : 0;
 }
 
@@ -526,6 +757,9 @@ inline int main_guarded(int argc, char** argv, bool cyclic) {
   try {
     return run(argc, argv, cyclic);
   } catch (const bdem::Error& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {  // file system errors, out of memory
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }
