@@ -14,6 +14,19 @@ foreach(src IN LISTS BDEM_TEST_SOURCES)
   endif()
 endforeach()
 
+# Tests that run the compression drivers as subprocesses get their paths
+# (the examples are added after the tests: generator expressions resolve late).
+if(BDEM_BUILD_EXAMPLES)
+  foreach(name test_checkpoint_restart test_run_guards)
+    if(TARGET ${name})
+      target_compile_definitions(${name} PRIVATE
+        BDEM_CYCLIC_DRIVER="$<TARGET_FILE:cyclic_compression>"
+        BDEM_MONOTONIC_DRIVER="$<TARGET_FILE:monotonic_compression>")
+      add_dependencies(${name} cyclic_compression monotonic_compression)
+    endif()
+  endforeach()
+endif()
+
 # Every public header compiles on its own: one object target and one CTest
 # per header, built on demand by the test.
 file(GLOB_RECURSE BDEM_HEADERS CONFIGURE_DEPENDS

@@ -116,7 +116,10 @@ public:
   template <class Archive>
   void checkpoint(Archive& ar) {
     ar.section("rig");
-    ar.expect(protocol_.to_text(), "rig protocol");
+    std::string segments;  // the protocol on one line, for the message
+    for (const auto& g : protocol_.segments)
+      segments += detail::concat(segments.empty() ? "" : ", ", to_string(g.kind), " ", g.target);
+    ar.expect(segments, "rig protocol");
     ar.expect(settings_.strain_rate, "rig strain_rate");
     ar.expect(settings_.area, "rig area");
     ar.expect(settings_.mantle_band, "rig mantle_band");
