@@ -4,6 +4,12 @@
 // packing, bond it, run the rig through the protocol with a progress line,
 // and write the outputs (curve.csv, cycles.csv, crack_events.csv,
 // summary.json, VTK frames with a .pvd series, stress_strain.png).
+// Reliability (docs/RELIABILITY.md): the run works in DIR/in_progress
+// (stored parameter file, packing and protocol, checkpoints, the growing
+// outputs) and copies its outputs into DIR when it ends or is stopped, so
+// a failing run leaves the previous outputs in DIR as they were;
+// --resume DIR continues a stopped or killed run from its last checkpoint
+// with byte-identical outputs; numerical guards stop a blow-up.
 #include "json_config.hpp"
 
 #include <bdem/calibrate/targets.hpp>
