@@ -377,7 +377,7 @@ inline void publish_file(const fs::path& from, const fs::path& to, bool link) {
 // stay in the work folder only).
 inline void publish(const fs::path& work, const fs::path& out) {
   static const std::vector<std::string> restart_files{"run_config.json", "packing.txt", "checkpoint.bin",
-                                                      "checkpoint_at_failure.bin"};
+                                                      "checkpoint_at_failure.bin", "source.json"};
   for (const auto& e : fs::directory_iterator(work)) {
     const std::string name = e.path().filename().string();
     if (!e.is_regular_file() || name.ends_with(".tmp") ||
@@ -448,6 +448,8 @@ inline int run(int argc, char** argv, bool cyclic) {
     if (!fs::exists(config))
       throw bdem::Error(opt.resume + ": no run to resume (no " + config +
                         "; a run that ended normally leaves none)");
+    if (!fs::exists(work / "source.json"))
+      throw bdem::Error((work / "source.json").string() + ": missing (not a folder of this driver?)");
   }
 #if defined(BDEM_EXAMPLES_CONFIG_DIR)
   // The shipped, calibrated parameter file is the default.
@@ -541,6 +543,11 @@ inline int run(int argc, char** argv, bool cyclic) {
       bdem::write_packing_text((work / "packing.txt").string(), packing);
     bdem::write_file_atomically(work / "protocol.txt", cfg.protocol.to_text());
     bdem::write_file_atomically(work / "run_config.json", stored_config);
+    // Where the run came from, for the summary (also of a resumed run).
+    const Json source{{"config_file", config.empty() ? std::string("built-in defaults") : config},
+                      {"config", config.empty() ? Json("built-in defaults") : Json::parse(cfg.config_text)},
+                      {"packing", cfg.packing_file.empty() ? "generated:" + cfg.packing_preset : cfg.packing_file}};
+    bdem::write_file_atomically(work / "source.json", source.dump(2) + "\n");
   } else {
     fs::create_directories(work / "vtk");
     if (restored) {
@@ -741,9 +748,10 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["cycles"] = cycles.size();
     s["energy_balance_error_max"] = worst_balance;
     s["quasi_static_indicator_max"] = worst_qs;
-    s["packing"] = cfg.packing_file.empty() ? "generated:" + cfg.packing_preset : cfg.packing_file;
-    s["config_file"] = config.empty() ? std::string("built-in defaults") : config;
-    s["config"] = Json::parse(stored_config);
+    const Json source = read_json((work / "source.json").string());
+    s["packing"] = source.at("packing");
+    s["config_file"] = source.at("config_file");
+    s["config"] = source.at("config");
     bdem::write_file_atomically(work / "summary.json", s.dump(2) + "\n");
   }
   write_gnuplot(work, cyclic);

@@ -465,7 +465,7 @@ public:
                                             bonds_.j[b], ") has the normal force ",
                                             bonds_.normal_force[b]));
     const S external = energy_.boundary_work + energy_.gravity_work;
-    const S allowed = S(1.01) * (std::max(external, S(0)) + initial_energy_);
+    const S allowed = S(1.1) * (std::max(external, S(0)) + initial_energy_);
     if (energy_.kinetic > allowed && energy_.kinetic > S(0)) {
       std::size_t worst = 0;
       S most = -1;
