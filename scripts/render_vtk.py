@@ -5,6 +5,8 @@
                  mode (tension, shear, mixed) inside the translucent sample
   --view force   force chains: contact and bond lines, tube width by |force|,
                  colour by force (red compression, blue tension)
+  --view damage  intact bonds damaged beyond --min-damage as lines coloured
+                 by phase pair (where the damage forms: ITZ or mortar)
 
 Manual test, on the files that tests/test_vtk_output writes:
 
@@ -341,6 +343,67 @@ def force_scene(ren, args, particles, bonds, contacts):
     title = f"force chains: {n_contacts} contacts, {n_bonds} bonds, max |F| {fmax:.3g} N"
     return title, title
 
+PAIR_COLOURS = [(0.95, 0.55, 0.05), (0.10, 0.35, 0.90), (0.40, 0.70, 0.20), (0.70, 0.20, 0.70)]
+
+
+def damage_scene(ren, args, particles, bonds):
+    """Bonds with damage >= args.min_damage, one colour per phase pair."""
+    path = args.bonds
+    damage = array(bonds, "damage", "cell", path)
+    pair = array(bonds, "phase_pair", "cell", path)
+    names = field_strings(bonds, "phase_pair_names")
+    pts = bonds.GetPoints()
+    by_pair, totals = {}, {}
+    for c in range(bonds.GetNumberOfCells()):
+        p = int(pair.GetValue(c))
+        totals[p] = totals.get(p, 0) + 1
+        if damage.GetValue(c) < args.min_damage:
+            continue
+        cell = bonds.GetCell(c)
+        by_pair.setdefault(p, []).append((pts.GetPoint(cell.GetPointId(0)), pts.GetPoint(cell.GetPointId(1))))
+    if particles is not None:
+        for a in sample_actors(particles, args.opacity * 0.5):
+            ren.AddActor(a)
+    legend = vtk.vtkLegendBoxActor()
+    legend.SetNumberOfEntries(len(totals))
+    symbol = vtk.vtkSphereSource()
+    symbol.Update()
+    lines = [f"bonds with damage >= {args.min_damage:g}"]
+    for k, p in enumerate(sorted(totals)):
+        label = names[p] if p < len(names) else f"pair {p}"
+        rgb = PAIR_COLOURS[k % len(PAIR_COLOURS)]
+        segs = by_pair.get(p, [])
+        share = 100.0 * len(segs) / max(totals[p], 1)
+        legend.SetEntry(k, symbol.GetOutput(), f"{label}: {len(segs)} ({share:.1f} %)", rgb)
+        lines.append(f"{label}: {len(segs)} of {totals[p]} ({share:.1f} %)")
+        if not segs:
+            continue
+        points = vtk.vtkPoints()
+        cells = vtk.vtkCellArray()
+        for xa, xb in segs:
+            cells.InsertNextCell(2, [points.InsertNextPoint(xa), points.InsertNextPoint(xb)])
+        poly = vtk.vtkPolyData()
+        poly.SetPoints(points)
+        poly.SetLines(cells)
+        tube = vtk.vtkTubeFilter()
+        tube.SetInputData(poly)
+        tube.SetRadius(args.tube * 0.5 * typical_radius(particles, union_bounds([particles, bonds])))
+        tube.SetNumberOfSides(6)
+        mapper = vtk.vtkPolyDataMapper()
+        mapper.SetInputConnection(tube.GetOutputPort())
+        mapper.ScalarVisibilityOff()
+        actor = vtk.vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetColor(*rgb)
+        ren.AddActor(actor)
+    legend.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
+    legend.GetPositionCoordinate().SetValue(0.62, 0.84)
+    legend.GetPosition2Coordinate().SetValue(0.36, 0.12)
+    legend.UseBackgroundOff()
+    legend.BorderOff()
+    ren.AddActor2D(legend)
+    return "\n".join(lines), "; ".join(lines)
+
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -349,7 +412,7 @@ def main():
     parser.add_argument("--broken", help="broken bonds .vtu")
     parser.add_argument("--contacts", help="contacts .vtu")
     parser.add_argument("--out", required=True, help="output PNG")
-    parser.add_argument("--view", choices=["crack", "force"], required=True)
+    parser.add_argument("--view", choices=["crack", "force", "damage"], required=True)
     parser.add_argument("--size", type=int, nargs=2, default=[1600, 1200], metavar=("W", "H"))
     parser.add_argument("--azimuth", type=float, default=-30.0, help="degrees about the z axis")
     parser.add_argument("--elevation", type=float, default=20.0, help="degrees above the x-y plane")
@@ -357,6 +420,8 @@ def main():
                         help="particle opacity (default: 0.12, less for large samples)")
     parser.add_argument("--tube", type=float, default=0.35,
                         help="largest tube radius / median particle radius (force view)")
+    parser.add_argument("--min-damage", type=float, default=0.5,
+                        help="damage view: draw bonds with at least this damage")
     parser.add_argument("--min-force", type=float, default=0.0,
                         help="leave out lines below this fraction of the largest |force|")
     args = parser.parse_args()
@@ -364,6 +429,8 @@ def main():
         parser.error("--view crack needs --broken")
     if args.view == "force" and not (args.bonds or args.contacts):
         parser.error("--view force needs --bonds or --contacts")
+    if args.view == "damage" and not args.bonds:
+        parser.error("--view damage needs --bonds")
 
     particles = read_vtu(args.particles, "particles")
     if args.opacity is None:
@@ -373,6 +440,9 @@ def main():
     if args.view == "crack":
         broken = read_vtu(args.broken, "broken bonds")
         scene = lambda ren: crack_scene(ren, args, particles, broken)
+    elif args.view == "damage":
+        bonds = read_vtu(args.bonds, "bonds")
+        scene = lambda ren: damage_scene(ren, args, particles, bonds)
     else:
         bonds = read_vtu(args.bonds, "bonds")
         contacts = read_vtu(args.contacts, "contacts")
