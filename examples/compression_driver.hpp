@@ -352,6 +352,46 @@ inline bdem::ConcreteCompressionTest make_test(const RunConfig& cfg, const bdem:
   return bdem::make_concrete_test(packing, model, cfg.protocol, test_settings(cfg));
 }
 
+// run_protocol with a progress line (ETA) every 2 s and Ctrl-C handling
+// (calibrate; the compression drivers run their own checkpointed loop).
+inline std::vector<bdem::CurveRow> run_with_progress(bdem::ConcreteCompressionTest& t, const RunConfig& cfg,
+                                                     const std::function<void(const bdem::CurveRow&)>& on_record,
+                                                     const std::function<void()>& on_step) {
+  auto& sim = *t.sim;
+  auto& rig = *t.rig;
+  const auto start = std::chrono::steady_clock::now();
+  auto last_print = start;
+  double seg_strain = 0, seg_stress = 0, last_qs = 0;
+  std::size_t seg = 0;
+  auto record = [&](const bdem::CurveRow& row) {
+    last_qs = row.quasi_static;
+    if (on_record) on_record(row);
+  };
+  auto step = [&] {
+    if (rig.segment_changed()) {
+      seg = rig.segment();
+      seg_strain = rig.strain();
+      seg_stress = rig.stress();
+    }
+    if (on_step) on_step();
+    if ((sim.step_count() & 255) != 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_print < std::chrono::seconds(2)) return;
+    last_print = now;
+    const double f = protocol_progress(rig.protocol(), seg, rig.strain(), rig.stress(), seg_strain, seg_stress);
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const double eta = f > 1e-6 ? elapsed * (1 - f) / f : 0;
+    std::printf("\rstep %llu  segment %zu/%zu  strain %.3e  stress %6.2f MPa  broken %zu  "
+                "KE/E %.1e  %4.1f %%  ETA %.0f s   ",
+                (unsigned long long)sim.step_count(), seg + 1, rig.protocol().segments.size(),
+                rig.strain(), rig.stress() / 1e6, sim.bonds().broken.size(), last_qs, 100 * f, eta);
+    std::fflush(stdout);
+  };
+  auto rows = bdem::run_protocol(t, std::uint64_t(cfg.output_every), record, step, &stop_requested);
+  std::printf("\n");
+  return rows;
+}
+
 // The folder a run works in (DIR/in_progress): everything is written there
 // and copied into DIR when the run ends or is stopped, so a run that fails
 // (a guard trip, a crash, kill -9) leaves the outputs of the previous run
