@@ -215,13 +215,10 @@ inline Json parse_json_text(const std::string& text, const std::string& name) {
     }
     return true;
   };
-  try {
-    return Json::parse(text, check, true, true);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Line and column of the byte where the parser stopped (1-based).
-    const std::size_t stop = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+  // Line and column (1-based) of byte `at` of the text.
+  auto position = [&](std::size_t at) {
     std::size_t line = 1, column = 1;
-    for (std::size_t k = 0; k < stop; ++k) {
+    for (std::size_t k = 0; k < at && k < text.size(); ++k) {
       if (text[k] == '\n') {
         ++line;
         column = 1;
@@ -229,11 +226,30 @@ inline Json parse_json_text(const std::string& text, const std::string& name) {
         ++column;
       }
     }
+    return name + ":" + std::to_string(line) + ":" + std::to_string(column);
+  };
+  auto message = [](const nlohmann::json::exception& e) {
     std::string what = e.what();
     const auto msg = what.find("] ");
     if (what.rfind("[json.exception", 0) == 0 && msg != std::string::npos) what = what.substr(msg + 2);
-    throw bdem::Error(name + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                      ": not valid JSON: " + what);
+    return what;
+  };
+  try {
+    return Json::parse(text, check, true, true);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw bdem::Error(position(e.byte == 0 ? 0 : e.byte - 1) + ": not valid JSON: " + message(e));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond double (1e400) or integer range: nlohmann says which
+    // ('...'), not where; the first occurrence of that text is.
+    std::string what = message(e), where = name;
+    const auto open = what.find('\''), close = what.rfind('\'');
+    if (open != std::string::npos && close > open + 1) {
+      const auto at = text.find(what.substr(open + 1, close - open - 1));
+      if (at != std::string::npos) where = position(at);
+    }
+    throw bdem::Error(where + ": not valid JSON: " + what + " (expected a number within double range)");
+  } catch (const nlohmann::json::exception& e) {
+    throw bdem::Error(name + ": not valid JSON: " + message(e));
   }
 }
 

@@ -57,6 +57,13 @@ int main() {
     CHECK_THROWS_WITH(read("empty.json", ""), "empty.json:1:1: not valid JSON", "unexpected end of input");
     CHECK_THROWS_WITH(read("nan.json", "{\"run\": {\"damping\": NaN}}"), "nan.json:1:", "not valid JSON");
   }
+  std::puts("a number beyond double range (found by fuzz_json_config: nlohmann's out_of_range escaped)");
+  {
+    CHECK_THROWS_WITH(read("overflow.json", "{\"run\":\n {\"damping\": 1e400}}"),
+                      "overflow.json:2:14: not valid JSON", "number overflow", "'1e400'",
+                      "within double range");
+    CHECK_THROWS_WITH(driver::parse_json_text("[-1e999]", "inline"), "inline:1:2:", "'-1e999'");
+  }
   std::puts("unknown key: its path, and the keys expected there");
   {
     CHECK_THROWS_WITH(read("unknown.json", "{\"model\": {\"contact\": {\"yong\": 1e9}}}"),
@@ -142,12 +149,14 @@ int main() {
                       "cannot open for reading");
   }
   std::puts("the shipped parameter files read");
-  for (const auto& e : fs::directory_iterator(fs::path(__FILE__).parent_path() / ".." / "examples" / "configs"))
-    if (e.path().extension() == ".json") {
-      driver::RunConfig c;
-      driver::read_config(e.path().string(), c);
-      std::printf("  %s: %zu protocol segments\n", e.path().filename().c_str(), c.protocol.segments.size());
-    }
+  const fs::path configs = fs::path(__FILE__).parent_path() / ".." / "examples" / "configs";
+  if (fs::is_directory(configs))
+    for (const auto& e : fs::directory_iterator(configs))
+      if (e.path().extension() == ".json") {
+        driver::RunConfig c;
+        driver::read_config(e.path().string(), c);
+        std::printf("  %s: %zu protocol segments\n", e.path().filename().c_str(), c.protocol.segments.size());
+      }
   fs::remove_all(dir);
   return check::report("test_input_config");
 }
