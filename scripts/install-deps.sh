@@ -3,7 +3,10 @@
 # The single source of setup truth: .ci/run and the README's commands call it.
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libcgal-dev libbenchmark-dev
-          nlohmann-json3-dev libomp-dev gnuplot-nox python3 python3-vtk9 xvfb)
+          nlohmann-json3-dev libomp-dev gnuplot-nox python3 python3-vtk9 xvfb
+          clang-14 libclang-rt-14-dev)
+# clang-14 and libclang-rt-14-dev (libclang_rt.fuzzer, the clang sanitizer
+# runtimes: only recommended by clang-14) are for scripts/fuzz.sh.
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
