@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The figures of docs/PERFORMANCE.md: STREAM triad bandwidth (1 and 2
+# threads) and whole-step throughput of bonded concrete cylinders from
+# 1e4 to 1e6 particles plus the default cyclic sample, on 1 and 2 threads,
+# interleaved so that 1- and 2-thread runs of a size see the same machine.
+# Usage: benchmarks/run_performance.sh [OUT.csv] [--quick]
+#   --quick  skips the 1e6-particle cylinder (its packing takes ~2 min)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/performance.csv}
+quick=${2:-}
+cmake --preset release > /dev/null
+cmake --build --preset release -j "$(nproc)" --target bench_step bench_bond_kernels > /dev/null
+mkdir -p "$(dirname "$out")" out/packing-cache
+bin=build/release/benchmarks
+
+echo "# $(date -u +%FT%TZ) $(uname -m) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores" | tee "$out.log"
+# Triad bandwidth only (the bond kernels are docs/BOND-LAWS.md's).
+"$bin/bench_bond_kernels" --benchmark_filter='StreamTriad' --benchmark_repetitions=3 \
+    --benchmark_report_aggregates_only=true 2>&1 | grep -E "StreamTriad|bytes" | tee -a "$out.log"
+
+echo "case,particles,bonds,threads,us_per_step,ns_per_particle_step,particle_steps_per_s,bond_updates_per_s,cpu_us_per_step" > "$out"
+run() {  # case, extra bench_step arguments...
+  local name=$1; shift
+  for t in 1 2; do
+    line=$("$bin/bench_step" --packing-cache out/packing-cache --repeat 5 --threads "$t" "$@" 2>&1 | grep '^particles')
+    echo "$name $line" | tee -a "$out.log"
+    echo "$line" | awk -v c="$name" '{print c","$2","$4","$6","$8","$10","$14","$16","$18}' >> "$out"
+  done
+}
+run default --packing examples/data/default_packing.txt --steps 2000
+run 1e4 --scale 1.45 --steps 600
+run 1e5 --scale 3.12 --steps 60
+[ "$quick" = "--quick" ] || run 1e6 --scale 6.72 --steps 6 --warmup 2
+echo "wrote $out"
