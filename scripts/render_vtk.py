@@ -171,6 +171,23 @@ def sample_actors(particles, opacity):
     return actors
 
 
+def add_legend(ren, entries, corner, size):
+    """A legend box of (label, rgb) entries with sphere symbols, placed at
+    `corner` (normalized viewport) with extent `size`."""
+    legend = vtk.vtkLegendBoxActor()
+    legend.SetNumberOfEntries(len(entries))
+    symbol = vtk.vtkSphereSource()
+    symbol.Update()
+    for k, (label, rgb) in enumerate(entries):
+        legend.SetEntry(k, symbol.GetOutput(), label, rgb)
+    legend.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
+    legend.GetPositionCoordinate().SetValue(*corner)
+    legend.GetPosition2Coordinate().SetValue(*size)
+    legend.UseBackgroundOff()
+    legend.BorderOff()
+    ren.AddActor2D(legend)
+
+
 def crack_scene(ren, args, particles, broken):
     path = args.broken
     n = broken.GetNumberOfPoints()
@@ -220,18 +237,8 @@ def crack_scene(ren, args, particles, broken):
         actor.SetMapper(mapper)
         ren.AddActor(actor)
 
-    legend = vtk.vtkLegendBoxActor()
-    legend.SetNumberOfEntries(len(MODES))
-    symbol = vtk.vtkSphereSource()
-    symbol.Update()
-    for k, (m, (label, rgb)) in enumerate(MODES.items()):
-        legend.SetEntry(k, symbol.GetOutput(), f"{label}: {counts.get(m, 0)}", rgb)
-    legend.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
-    legend.GetPositionCoordinate().SetValue(0.78, 0.80)
-    legend.GetPosition2Coordinate().SetValue(0.20, 0.16)
-    legend.UseBackgroundOff()
-    legend.BorderOff()
-    ren.AddActor2D(legend)
+    add_legend(ren, [(f"{label}: {counts.get(m, 0)}", rgb) for m, (label, rgb) in MODES.items()],
+               (0.78, 0.80), (0.20, 0.16))
 
     lines = [f"cracks: {n} broken bonds"]
     for label, per_mode in sorted(by_pair.items()):
@@ -364,17 +371,14 @@ def damage_scene(ren, args, particles, bonds):
     if particles is not None:
         for a in sample_actors(particles, args.opacity * 0.5):
             ren.AddActor(a)
-    legend = vtk.vtkLegendBoxActor()
-    legend.SetNumberOfEntries(len(totals))
-    symbol = vtk.vtkSphereSource()
-    symbol.Update()
+    entries = []
     lines = [f"bonds with damage >= {args.min_damage:g}"]
     for k, p in enumerate(sorted(totals)):
         label = names[p] if p < len(names) else f"pair {p}"
         rgb = PAIR_COLOURS[k % len(PAIR_COLOURS)]
         segs = by_pair.get(p, [])
         share = 100.0 * len(segs) / max(totals[p], 1)
-        legend.SetEntry(k, symbol.GetOutput(), f"{label}: {len(segs)} ({share:.1f} %)", rgb)
+        entries.append((f"{label}: {len(segs)} ({share:.1f} %)", rgb))
         lines.append(f"{label}: {len(segs)} of {totals[p]} ({share:.1f} %)")
         if not segs:
             continue
@@ -396,12 +400,7 @@ def damage_scene(ren, args, particles, bonds):
         actor.SetMapper(mapper)
         actor.GetProperty().SetColor(*rgb)
         ren.AddActor(actor)
-    legend.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
-    legend.GetPositionCoordinate().SetValue(0.62, 0.84)
-    legend.GetPosition2Coordinate().SetValue(0.36, 0.12)
-    legend.UseBackgroundOff()
-    legend.BorderOff()
-    ren.AddActor2D(legend)
+    add_legend(ren, entries, (0.62, 0.84), (0.36, 0.12))
     return "\n".join(lines), "; ".join(lines)
 
 
