@@ -12,6 +12,7 @@
 //    thread count, the resumed half runs on 2 to show it).
 #include "check.hpp"
 #include "engine_fixtures.hpp"
+#include "subprocess.hpp"
 
 #include <bdem/io/checkpoint.hpp>
 #include <bdem/io/packing_text.hpp>
@@ -35,6 +36,9 @@
 
 using namespace bdem;
 namespace fs = std::filesystem;
+using subprocess::read_bytes;
+using subprocess::spawn;
+using subprocess::wait_exit;
 
 namespace {
 
@@ -62,10 +66,6 @@ ConcreteParameters softening_concrete() {
   return m;
 }
 
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 void write_bytes(const fs::path& p, const std::string& s) {
   std::ofstream(p, std::ios::binary | std::ios::trunc) << s;
 }
@@ -82,26 +82,6 @@ bool same_rows(const std::vector<CurveRow>& a, const std::vector<CurveRow>& b) {
   return true;
 }
 
-// Starts a program with its output in `log`; returns the pid.
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
 std::size_t line_count(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::size_t n = 0;

@@ -9,6 +9,7 @@
 //    same --out folder byte-identical.
 #include "check.hpp"
 #include "engine_fixtures.hpp"
+#include "subprocess.hpp"
 
 #include <bdem/io/packing_text.hpp>
 #include <bdem/packing/generator.hpp>
@@ -29,6 +30,9 @@
 
 using namespace bdem;
 namespace fs = std::filesystem;
+using subprocess::read_bytes;
+using subprocess::spawn;
+using subprocess::wait_exit;
 using Sim = Simulation<fixtures::ElasticModel>;
 
 namespace {
@@ -44,10 +48,6 @@ Sim lattice() {
   return sim;
 }
 
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 // Every file under `dir` (but the work folder of a run) and its bytes.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
@@ -59,25 +59,6 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   return files;
 }
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
 
 }  // namespace
 
