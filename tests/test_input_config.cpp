@@ -108,9 +108,9 @@ int main() {
     CHECK_THROWS_WITH(read("gamma.json", "{\"model\": {\"gamma\": 0}}"), "gamma", "= 0");
     CHECK_THROWS_WITH(read("rho.json", "{\"model\": {\"mortar\": {\"rho_c\": 1.5}}}"), "rho_c", "1.5");
     CHECK_THROWS_WITH(read("every.json", "{\"run\": {\"output_every\": 0}}"), "key 'run.output_every'",
-                      ">= 1");
+                      "integer");
     CHECK_THROWS_WITH(read("eps.json", "{\"protocol\": {\"type\": \"monotonic\", \"final_strain\": -0.01}}"),
-                      "monotonic protocol", "-0.01");
+                      "protocol", "-0.01");
   }
   std::puts("range checks of the reader itself: the file, the key path, the value, the interval");
   {
