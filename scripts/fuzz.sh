@@ -36,7 +36,7 @@ for t in "${targets[@]}"; do
     tail -n 60 "$build/$t.log" >&2
     failed+=("$t")
   else
-    grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb)|^Done|cov:" "$build/$t.log" | tail -n 3
+    grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb)|^Done" "$build/$t.log" | tail -n 3 || true
   fi
 done
 if [ ${#failed[@]} -gt 0 ]; then
