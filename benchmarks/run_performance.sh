@@ -31,5 +31,9 @@ run() {  # case, extra bench_step arguments...
 run default --packing examples/data/default_packing.txt --steps 2000
 run 1e4 --scale 1.45 --steps 600
 run 1e5 --scale 3.12 --steps 60
+# Locality: a particle order with no spatial meaning, then sorted along a
+# Hilbert curve at set-up (the engine's default) against left as it is.
+run 1e5-shuffled-hilbert --scale 3.12 --steps 60 --shuffle
+run 1e5-shuffled-unsorted --scale 3.12 --steps 60 --shuffle --no-reorder
 [ "$quick" = "--quick" ] || run 1e6 --scale 6.72 --steps 6 --warmup 2
 echo "wrote $out"
