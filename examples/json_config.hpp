@@ -40,8 +40,12 @@ struct Range {
       s << v;
       return s.str();
     };
-    return (lo_closed && std::isfinite(lo) ? "[" : "(") + bound(lo) + ", " + bound(hi) +
-           (hi_closed && std::isfinite(hi) ? "]" : ")");
+    std::string out(1, lo_closed && std::isfinite(lo) ? '[' : '(');
+    out += bound(lo);
+    out += ", ";
+    out += bound(hi);
+    out += hi_closed && std::isfinite(hi) ? ']' : ')';
+    return out;
   }
 };
 inline Range positive() { return {0, std::numeric_limits<double>::infinity(), false, false}; }

@@ -249,7 +249,7 @@ Packing<S> read_packing_text(std::istream& in, const std::string& source = "<str
         once(units_line, "units");
         if (tokens.size() != 1 || tokens[0] != "m")
           fail(concat("units ", quote(value), ": expected 'm' (SI; convert other units before writing)"));
-        p.units = "m";
+        // p.units is "m" already (assigning the literal trips GCC 12's -Wrestrict false positive)
       } else if (key == "columns") {
         once(columns_line, "columns");
         if (tokens.size() != 5 || tokens[0] != "x" || tokens[1] != "y" || tokens[2] != "z" ||
