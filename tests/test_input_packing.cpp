@@ -56,6 +56,16 @@ int main() {
     CHECK_THROWS_WITH(read(""), "p.txt", "empty", "expected a bdem packing text file");
     CHECK_THROWS_WITH(read(header), "p.txt:7:", "end of file before the '# particles: N' header line");
   }
+  std::puts("no particles and a header field missing (found by fuzz_packing_text: was read, then not writable)");
+  {
+    std::string h = header;
+    h.erase(h.find("# domain:"), h.find("# phases:") - h.find("# domain:"));
+    CHECK_THROWS_WITH(read(h + "# particles: 0\n"), "p.txt:7:", "end of file before the '# domain: ...' header line");
+    h = header;
+    h.erase(h.find("# units:"), h.find("# columns:") - h.find("# units:"));
+    CHECK_THROWS_WITH(read(h + "# particles: 0\n"), "p.txt:7:", "before the '# units: m' header line");
+    CHECK(read(header + "# particles: 0\n").size() == 0);
+  }
   std::puts("too few columns, too many (trailing garbage), comma separated");
   {
     CHECK_THROWS_WITH(read(file_with("0 0 0.01 0.002\n", 1)), "p.txt:8:",

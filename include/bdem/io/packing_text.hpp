@@ -368,10 +368,15 @@ Packing<S> read_packing_text(std::istream& in, const std::string& source = "<str
   }
   if (in.bad()) throw Error(concat(source, ": read failed"));
   if (number == 0) throw Error(concat(source, ": empty; expected a bdem packing text file"));
-  if (!count_line) {
-    ++number;
-    fail("end of file before the '# particles: N' header line");
-  }
+  ++number;  // messages below point past the last line
+  // Without particle lines the checks before the first one did not run
+  // (found by fuzz_packing_text: a header without '# domain:' was read).
+  if (!units_line) fail("end of file before the '# units: m' header line");
+  if (!columns_line) fail("end of file before the '# columns: x y z r phase' header line");
+  if (!domain_line) fail("end of file before the '# domain: ...' header line");
+  if (!phases_line) fail("end of file before the '# phases: ...' header line");
+  if (!seed_line) fail("end of file before the '# seed: ...' header line");
+  if (!count_line) fail("end of file before the '# particles: N' header line");
   if (p.size() != declared)
     throw Error(concat(source, ":", count_line, ": '# particles: ", declared, "' but the file has ",
                        p.size(), " particle lines"));
