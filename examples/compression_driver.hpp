@@ -26,7 +26,9 @@
 #include <bdem/rig/curve.hpp>
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
+#include <climits>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -73,32 +75,31 @@ struct RunConfig {
 };
 
 inline BondParams read_bond(ConfigSection s, BondParams p) {
-  p.E_b = s.number("E_b", p.E_b);
-  p.alpha = s.number("alpha", p.alpha);
-  p.sigma_t = s.number("sigma_t", p.sigma_t);
-  p.tension_softening = s.number("tension_softening", p.tension_softening);
-  p.sigma_c = s.number("sigma_c", p.sigma_c);
-  p.compression_softening = s.number("compression_softening", p.compression_softening);
-  p.rho_c = s.number("rho_c", p.rho_c);
-  p.cohesion = s.number("cohesion", p.cohesion);
-  p.mu_b = s.number("mu_b", p.mu_b);
-  p.shear_softening = s.number("shear_softening", p.shear_softening);
-  p.mu_r = s.number("mu_r", p.mu_r);
-  p.w_c = s.number("w_c", p.w_c);
+  p.E_b = s.number("E_b", p.E_b, positive());
+  p.alpha = s.number("alpha", p.alpha, positive());
+  p.sigma_t = s.number("sigma_t", p.sigma_t, positive());
+  p.tension_softening = s.number("tension_softening", p.tension_softening, positive());
+  p.sigma_c = s.number("sigma_c", p.sigma_c, positive());
+  p.compression_softening = s.number("compression_softening", p.compression_softening, positive());
+  p.rho_c = s.number("rho_c", p.rho_c, closed(0, 1));
+  p.cohesion = s.number("cohesion", p.cohesion, positive());
+  p.mu_b = s.number("mu_b", p.mu_b, non_negative());
+  p.shear_softening = s.number("shear_softening", p.shear_softening, positive());
+  p.mu_r = s.number("mu_r", p.mu_r, non_negative());
+  p.w_c = s.number("w_c", p.w_c, closed(0, 1));
   p.beta_p = s.number("beta_p", p.beta_p);
   p.break_tolerance = s.number("break_tolerance", p.break_tolerance);
-  const std::string shape = s.text("softening", bdem::to_string(p.softening));
-  if (shape == "linear") p.softening = bdem::SofteningShape::linear;
-  else if (shape == "exponential") p.softening = bdem::SofteningShape::exponential;
-  else s.fail("softening", "\"linear\" or \"exponential\"");
+  const std::string shape =
+      s.choice("softening", bdem::to_string(p.softening), {"linear", "exponential"});
+  p.softening = shape == "linear" ? bdem::SofteningShape::linear : bdem::SofteningShape::exponential;
   return p;
 }
 
 inline bdem::LinearContact<double>::Params read_contact(ConfigSection s,
                                                          bdem::LinearContact<double>::Params p) {
-  p.young = s.number("young", p.young);
-  p.stiffness_ratio = s.number("stiffness_ratio", p.stiffness_ratio);
-  p.friction = s.number("friction", p.friction);
+  p.young = s.number("young", p.young, positive());
+  p.stiffness_ratio = s.number("stiffness_ratio", p.stiffness_ratio, non_negative());
+  p.friction = s.number("friction", p.friction, non_negative());
   return p;
 }
 
@@ -114,12 +115,10 @@ inline void read_config(const std::string& path, RunConfig& c) {
     c.packing_file = s.text("file", c.packing_file);
     if (!c.packing_file.empty() && fs::path(c.packing_file).is_relative())
       c.packing_file = (base / c.packing_file).string();
-    c.packing_preset = s.text("preset", c.packing_preset);
-    if (c.packing_preset != "default" && c.packing_preset != "paper")
-      s.fail("preset", "\"default\" or \"paper\"");
-    c.packing_seed = std::uint64_t(s.integer("seed", long(c.packing_seed)));
-    c.packing_diameter = s.number("diameter", c.packing_diameter);
-    c.packing_height = s.number("height", c.packing_height);
+    c.packing_preset = s.choice("preset", c.packing_preset, {"default", "paper"});
+    c.packing_seed = std::uint64_t(s.integer("seed", long(c.packing_seed), 0, LONG_MAX));
+    c.packing_diameter = s.number("diameter", c.packing_diameter, non_negative());
+    c.packing_height = s.number("height", c.packing_height, non_negative());
     if ((c.packing_diameter > 0) != (c.packing_height > 0))
       s.fail("diameter", "both diameter and height (> 0) to override the preset's cylinder");
   }
@@ -129,19 +128,18 @@ inline void read_config(const std::string& path, RunConfig& c) {
     c.model.itz = read_bond(s.section("itz"), c.model.itz);
     c.model.contact = read_contact(s.section("contact"), c.model.contact);
     c.model.platen = read_contact(s.section("platen"), c.model.platen);
-    c.model.bonding.gamma = s.number("gamma", c.model.bonding.gamma);
-    c.model.bonding.lambda_b = s.number("lambda_b", c.model.bonding.lambda_b);
-    c.model.aggregate_density = s.number("aggregate_density", c.model.aggregate_density);
-    c.model.mortar_density = s.number("mortar_density", c.model.mortar_density);
+    c.model.bonding.gamma = s.number("gamma", c.model.bonding.gamma, positive());
+    c.model.bonding.lambda_b = s.number("lambda_b", c.model.bonding.lambda_b, positive());
+    c.model.aggregate_density = s.number("aggregate_density", c.model.aggregate_density, positive());
+    c.model.mortar_density = s.number("mortar_density", c.model.mortar_density, positive());
   }
   {
     auto s = root.section("run");
-    c.damping = s.number("damping", c.damping);
-    c.mass_scaling = s.number("mass_scaling", c.mass_scaling);
-    c.strain_rate = s.number("strain_rate", c.strain_rate);
-    c.time_step_safety = s.number("time_step_safety", c.time_step_safety);
-    c.output_every = s.integer("output_every", c.output_every);
-    if (c.output_every < 1) s.fail("output_every", "an integer >= 1");
+    c.damping = s.number("damping", c.damping, half_open(0, 1));
+    c.mass_scaling = s.number("mass_scaling", c.mass_scaling, positive());
+    c.strain_rate = s.number("strain_rate", c.strain_rate, positive());
+    c.time_step_safety = s.number("time_step_safety", c.time_step_safety, Range{0, 1, false, true});
+    c.output_every = s.integer("output_every", c.output_every, 1, LONG_MAX);
     c.vtk = s.boolean("vtk", c.vtk);
     c.checkpoint_every = s.integer("checkpoint_every", c.checkpoint_every);
     if (c.checkpoint_every < 0) s.fail("checkpoint_every", "an integer >= 0 (steps; 0: off)");
@@ -154,8 +152,9 @@ inline void read_config(const std::string& path, RunConfig& c) {
   }
   {
     auto s = root.section("protocol");
-    const std::string type = s.text("type", c.protocol.segments.size() > 1 ? "cyclic" : "monotonic");
-    c.eps_c = s.number("eps_c", c.eps_c);
+    const std::string type = s.choice("type", c.protocol.segments.size() > 1 ? "cyclic" : "monotonic",
+                                      {"cyclic", "monotonic", "file"});
+    c.eps_c = s.number("eps_c", c.eps_c, positive());
     if (type == "file") {
       std::string file = s.text("file", "");
       if (file.empty()) s.fail("file", "the protocol file name");
@@ -163,14 +162,21 @@ inline void read_config(const std::string& path, RunConfig& c) {
       c.protocol = bdem::Protocol::read(file);
     } else if (type == "cyclic") {
       const auto multiples = s.numbers("multiples", {0.5, 1.0, 1.5, 2.0, 2.5, 3.0});
-      c.protocol = bdem::Protocol::cyclic(c.eps_c, multiples, s.number("sigma_min", 0.5e6));
-    } else if (type == "monotonic") {
-      c.protocol = bdem::Protocol::monotonic(s.number("final_strain", 3.0 * c.eps_c));
+      const double sigma_min = s.number("sigma_min", 0.5e6, non_negative());
+      try {
+        c.protocol = bdem::Protocol::cyclic(c.eps_c, multiples, sigma_min);
+      } catch (const bdem::Error& e) {
+        s.fail("multiples", std::string("increasing multiples of eps_c below 0.5 / eps_c (") + e.what() + ")");
+      }
     } else {
-      s.fail("type", "\"cyclic\", \"monotonic\" or \"file\"");
+      c.protocol = bdem::Protocol::monotonic(s.number("final_strain", 3.0 * c.eps_c, Range{0, 0.5, false, false}));
     }
   }
-  c.model.validate();
+  try {
+    c.model.validate();  // what involves two keys (mu_r <= mu_b, ...)
+  } catch (const bdem::Error& e) {
+    throw bdem::Error(path + ": model: " + e.what());
+  }
 }
 
 inline Json bond_json(const BondParams& p) {
@@ -253,8 +259,9 @@ inline Options parse_options(int argc, char** argv, bool cyclic) {
     else if (a == "--resume") o.resume = value();
     else if (a == "--threads") {
       const std::string v = value();
-      try { o.threads = std::stoi(v); } catch (...) { o.threads = -1; }
-      if (o.threads < 1) throw bdem::Error("option --threads = " + v + ": expected an integer >= 1");
+      const auto res = std::from_chars(v.data(), v.data() + v.size(), o.threads);
+      if (res.ec != std::errc() || res.ptr != v.data() + v.size() || o.threads < 1)
+        throw bdem::Error("option --threads = " + v + ": expected an integer >= 1");
     } else if (a == "--preset") {
       const std::string v = value();
       if (v != "paper") throw bdem::Error("option --preset = " + v + ": expected 'paper'");
