@@ -10,6 +10,10 @@
 
 #include <bdem/calibrate/calibration.hpp>
 
+#include <charconv>
+#include <cmath>
+#include <string>
+
 namespace {
 
 struct CalibrateOptions {
@@ -28,6 +32,20 @@ double number_option(const std::string& name, const std::string& v) {
   }
   throw bdem::Error("option " + name + " = " + v + ": expected a number");
 }
+// A finite, positive target value.
+double target_option(const std::string& name, const std::string& v) {
+  const double x = number_option(name, v);
+  if (!std::isfinite(x) || x <= 0) throw bdem::Error("option " + name + " = " + v + ": expected a finite number > 0");
+  return x;
+}
+// A whole number >= lo (no fraction, no trailing characters, within int).
+int count_option(const std::string& name, const std::string& v, int lo) {
+  int x = 0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (r.ec != std::errc() || r.ptr != v.data() + v.size() || x < lo)
+    throw bdem::Error("option " + name + " = " + v + ": expected a whole number >= " + std::to_string(lo));
+  return x;
+}
 
 CalibrateOptions parse(int argc, char** argv) {
   CalibrateOptions o;
@@ -39,13 +57,13 @@ CalibrateOptions parse(int argc, char** argv) {
     };
     if (a == "--config") o.config = value();
     else if (a == "--out") o.out = value();
-    else if (a == "--E") o.targets.E = number_option(a, value());
-    else if (a == "--nu") o.targets.nu = number_option(a, value());
-    else if (a == "--f_c") o.targets.f_c = number_option(a, value());
-    else if (a == "--eps_c") o.targets.eps_c = number_option(a, value());
-    else if (a == "--tolerance") o.tolerance = number_option(a, value());
-    else if (a == "--max-runs") o.max_runs = int(number_option(a, value()));
-    else if (a == "--threads") o.threads = int(number_option(a, value()));
+    else if (a == "--E") o.targets.E = target_option(a, value());
+    else if (a == "--nu") o.targets.nu = target_option(a, value());
+    else if (a == "--f_c") o.targets.f_c = target_option(a, value());
+    else if (a == "--eps_c") o.targets.eps_c = target_option(a, value());
+    else if (a == "--tolerance") o.tolerance = target_option(a, value());
+    else if (a == "--max-runs") o.max_runs = count_option(a, value(), 1);
+    else if (a == "--threads") o.threads = count_option(a, value(), 1);
     else if (a == "--help" || a == "-h") {
       std::printf("usage: %s --config START.json [--out DIR] [--E Pa] [--nu -] [--f_c Pa] [--eps_c -]\n"
                   "          [--tolerance 0.05] [--max-runs 6] [--threads N]\n"

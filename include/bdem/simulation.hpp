@@ -1155,7 +1155,7 @@ private:
     breakages_.clear();
     const bool timed = clock.on();
     std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{};
-    int broke = 0;
+    [[maybe_unused]] int broke = 0;  // set inside the OpenMP region only
     auto bonds = [&](std::size_t k, std::vector<Breakage>& broken) {
       bond_block<false>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
                         &bond_partial_[2 * k], broken);
