@@ -1,6 +1,7 @@
 #pragma once
 // Small models and tables shared by the engine tests.
 #include <bdem/bdem.hpp>
+#include <bdem/packing/generator.hpp>
 
 namespace fixtures {
 
@@ -20,6 +21,21 @@ inline ElasticTable one_phase_table(double young = 1e9, double alpha = 0.3, doub
   table.set_bond(0, 0, {young, alpha});
   table.set_contact_all({young, 0.5, friction});
   return table;
+}
+
+// A small two-phase concrete cylinder (Fuller-graded aggregates, mortar
+// radii 1.0-1.4 mm, 30 % aggregate, seed 3): a few hundred particles for
+// rig, calibration and restart tests.
+inline bdem::Packing<double> small_concrete_packing(double diameter, double height, double d_min,
+                                                    double d_max, double solid_fraction) {
+  bdem::PackingSettings<double> ps;
+  ps.domain = bdem::DomainSpec<double>::cylinder(diameter, height);
+  ps.grading = bdem::GradingCurve<double>::fuller(d_min, d_max, 0.5, 2);
+  ps.aggregate_fraction = 0.3;
+  ps.mortar = {1.0e-3, 1.4e-3};
+  ps.seed = 3;
+  ps.solid_fraction = solid_fraction;
+  return bdem::generate_packing(ps);
 }
 
 }  // namespace fixtures

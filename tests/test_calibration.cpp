@@ -4,6 +4,7 @@
 // must find a response within its 5 % tolerance on E, f_c and eps_c; every
 // reported number is recomputed here from the runs' own curve rows.
 #include "check.hpp"
+#include "engine_fixtures.hpp"
 
 #include <bdem/calibrate/calibration.hpp>
 #include <bdem/packing/generator.hpp>
@@ -12,14 +13,7 @@
 using namespace bdem;
 
 int main() {
-  PackingSettings<double> ps;
-  ps.domain = DomainSpec<double>::cylinder(0.02, 0.04);
-  ps.grading = GradingCurve<double>::fuller(4e-3, 6e-3, 0.5, 2);
-  ps.aggregate_fraction = 0.3;
-  ps.mortar = {1.0e-3, 1.4e-3};
-  ps.seed = 3;
-  ps.solid_fraction = 0.55;
-  const auto packing = generate_packing(ps);
+  const auto packing = fixtures::small_concrete_packing(0.02, 0.04, 4e-3, 6e-3, 0.55);
   std::printf("sample: %zu particles\n", packing.size());
 
   ConcreteParameters start;

@@ -43,14 +43,7 @@ using subprocess::wait_exit;
 namespace {
 
 Packing<double> small_packing() {
-  PackingSettings<double> ps;
-  ps.domain = DomainSpec<double>::cylinder(0.016, 0.032);
-  ps.grading = GradingCurve<double>::fuller(3e-3, 4.5e-3, 0.5, 2);
-  ps.aggregate_fraction = 0.3;
-  ps.mortar = {1.0e-3, 1.4e-3};
-  ps.seed = 3;
-  ps.solid_fraction = 0.5;
-  return generate_packing(ps);
+  return fixtures::small_concrete_packing(0.016, 0.032, 3e-3, 4.5e-3, 0.5);
 }
 
 ConcreteParameters softening_concrete() {

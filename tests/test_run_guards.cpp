@@ -101,14 +101,7 @@ int main() {
     sim.check_numerics(0, false);  // off
   }
   std::puts("no trip in a normal cyclic run with damage (checks every step, full every 20)");
-  PackingSettings<double> ps;
-  ps.domain = DomainSpec<double>::cylinder(0.016, 0.032);
-  ps.grading = GradingCurve<double>::fuller(3e-3, 4.5e-3, 0.5, 2);
-  ps.aggregate_fraction = 0.3;
-  ps.mortar = {1.0e-3, 1.4e-3};
-  ps.seed = 3;
-  ps.solid_fraction = 0.5;
-  const auto packing = generate_packing(ps);
+  const auto packing = fixtures::small_concrete_packing(0.016, 0.032, 3e-3, 4.5e-3, 0.5);
   {
     ConcreteParameters m;
     m.bonding.gamma = 0.5;
