@@ -59,6 +59,7 @@ struct RunConfig {
   double packing_diameter = 0, packing_height = 0;  // > 0: override the preset's cylinder
   bdem::ConcreteParameters model;
   double damping = 0.3, mass_scaling = 1, strain_rate = 0.1, time_step_safety = 0.3;
+  double reversal_strain = 0;          // platen speed ramp at each segment start (RigSettings)
   long output_every = 100;
   bool vtk = true;
   // Checkpoints (docs/RELIABILITY.md): every this many steps (0: not by
@@ -138,6 +139,7 @@ inline void read_config(const std::string& path, RunConfig& c) {
     c.damping = s.number("damping", c.damping, half_open(0, 1));
     c.mass_scaling = s.number("mass_scaling", c.mass_scaling, positive());
     c.strain_rate = s.number("strain_rate", c.strain_rate, positive());
+    c.reversal_strain = s.number("reversal_strain", c.reversal_strain, Range{0, 0.1, true, true});
     c.time_step_safety = s.number("time_step_safety", c.time_step_safety, Range{0, 1, false, true});
     c.output_every = s.integer("output_every", c.output_every, 1, LONG_MAX);
     c.vtk = s.boolean("vtk", c.vtk);
@@ -208,7 +210,8 @@ inline Json config_json(const RunConfig& c, bool cyclic, const std::vector<doubl
                     {"aggregate_density", c.model.aggregate_density},
                     {"mortar_density", c.model.mortar_density}};
   j["run"] = Json{{"damping", c.damping}, {"mass_scaling", c.mass_scaling},
-                  {"strain_rate", c.strain_rate}, {"time_step_safety", c.time_step_safety},
+                  {"strain_rate", c.strain_rate}, {"reversal_strain", c.reversal_strain},
+                  {"time_step_safety", c.time_step_safety},
                   {"output_every", c.output_every}, {"vtk", c.vtk},
                   {"checkpoint_every", c.checkpoint_every}, {"checkpoint_minutes", c.checkpoint_minutes},
                   {"guard_max_move", c.guard_max_move}};
@@ -349,6 +352,7 @@ inline bdem::CompressionTestSettings test_settings(const RunConfig& c) {
   t.damping = c.damping;
   t.mass_scaling = c.mass_scaling;
   t.strain_rate = c.strain_rate;
+  t.reversal_strain = c.reversal_strain;
   t.time_step_safety = c.time_step_safety;
   t.output_every = std::uint64_t(c.output_every);
   return t;
@@ -572,9 +576,9 @@ inline int run(int argc, char** argv, bool cyclic) {
               "H0 %.4g m, A0 %.4g m^2\n",
               per_phase[0], per_phase[1], std::size_t(d.bonds0), itz, mm, restored ? " intact now" : "",
               rig.height0(), rig.area0());
-  std::printf("run: dt %.3g s (safety %.2g, mass scaling %.3g), strain rate %.3g /s, damping %.2g, "
+  std::printf("run: dt %.3g s (safety %.2g, mass scaling %.3g), strain rate %.3g /s (reversal ramp %.3g), damping %.2g, "
               "%d thread(s), %zu protocol segments\n",
-              dt, cfg.time_step_safety, cfg.mass_scaling, cfg.strain_rate, cfg.damping, threads,
+              dt, cfg.time_step_safety, cfg.mass_scaling, cfg.strain_rate, cfg.reversal_strain, cfg.damping, threads,
               cfg.protocol.segments.size());
   std::fflush(stdout);
 
@@ -780,6 +784,7 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["dt"] = dt;
     s["mass_scaling"] = cfg.mass_scaling;
     s["strain_rate"] = cfg.strain_rate;
+    s["reversal_strain"] = cfg.reversal_strain;
     s["damping"] = cfg.damping;
     s["threads"] = threads;
     s["wall_time_s"] = wall;

@@ -164,9 +164,11 @@ int main() {
     flipped[std::uniform_int_distribution<std::size_t>(32, good.size() - 1)(random)] ^= 0x5a;
     CHECK_THROWS_WITH(load(flipped), "bad.bin", "corrupt", "checksum");
     std::string version = good;
-    const std::uint32_t v2 = checkpoint_format_version + 1;
-    std::memcpy(&version[8], &v2, 4);
-    CHECK_THROWS_WITH(load(version), "bad.bin", "format version 2", "reads version 1");
+    const std::uint32_t newer = checkpoint_format_version + 1;
+    std::memcpy(&version[8], &newer, 4);
+    const std::string found = "format version " + std::to_string(newer),
+                      reads = "reads version " + std::to_string(checkpoint_format_version);
+    CHECK_THROWS_WITH(load(version), "bad.bin", found.c_str(), reads.c_str());
     CHECK_THROWS_WITH(load(good + "x"), "bad.bin", "corrupt");
     CHECK_THROWS_WITH(CheckpointReader::open(dir / "missing.bin"), "missing.bin", "cannot open");
     // Another model type, and another sample, are not this run's state.

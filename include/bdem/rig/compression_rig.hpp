@@ -26,9 +26,15 @@ struct RigSettings {
   S area = S(0);            // A0 [m^2]; 0: pi R^2 of the sample's radial extent (cylinder)
   S mantle_band = S(0.2);   // height of the mid-height band for lateral strain, / H0
   S mantle_depth = S(2);    // mantle: within this many mean radii of the outer surface
+  // Strain over which the platen changes speed at a segment start (load ->
+  // unload -> reload): a half-cosine ramp from the old to the new velocity
+  // in time reversal_strain / strain_rate. 0: the speed jumps, which sends
+  // a stress wave of about rho c dv through the sample at every reversal.
+  S reversal_strain = S(0);
 
   void validate() const {
     require_positive(strain_rate, "rig strain_rate");
+    require_non_negative(reversal_strain, "rig reversal_strain");
     require_non_negative(area, "rig area");
     require_in_range(mantle_band, S(0.01), S(1), "rig mantle_band");
     require_positive(mantle_depth, "rig mantle_depth");
@@ -127,7 +133,8 @@ public:
     ar.expect(settings_.mantle_depth, "rig mantle_depth");
     ar(bottom_); ar(top_);
     ar(height0_); ar(area0_); ar(axis_); ar(mantle_); ar(mantle_r0_);
-    ar(segment_); ar(cycle_); ar(segment_time_); ar(changed_);
+    ar.expect(settings_.reversal_strain, "rig reversal_strain");
+    ar(segment_); ar(cycle_); ar(segment_time_); ar(changed_); ar(ramp_from_); ar(ramp_to_);
     if constexpr (Archive::loading) {
       bool ok = mantle_.size() == mantle_r0_.size() && segment_ <= protocol_.segments.size();
       for (const Index m : mantle_) ok = ok && m < sim_.particles().size();
@@ -151,16 +158,26 @@ private:
   void start_segment(std::size_t k) {
     segment_ = k;
     segment_time_ = S(0);
-    if (finished()) {
-      top_.set_velocity(S(0));
-      return;
+    ramp_from_ = top_.velocity();
+    ramp_to_ = S(0);
+    if (!finished()) {
+      const S speed = settings_.strain_rate * height0_;
+      switch (protocol_.segments[k].kind) {
+        case SegmentKind::load_to_strain: ramp_to_ = -speed; break;
+        case SegmentKind::unload_to_stress: ramp_to_ = +speed; break;
+        case SegmentKind::hold: ramp_to_ = S(0); break;
+      }
     }
-    const S speed = settings_.strain_rate * height0_;
-    switch (protocol_.segments[k].kind) {
-      case SegmentKind::load_to_strain: top_.set_velocity(-speed); break;
-      case SegmentKind::unload_to_stress: top_.set_velocity(+speed); break;
-      case SegmentKind::hold: top_.set_velocity(S(0)); break;
-    }
+    // The end of the run stops the platen at once (nothing is measured after).
+    top_.set_velocity(finished() ? S(0) : platen_velocity());
+  }
+
+  // Velocity of the top platen at the current time in the segment.
+  S platen_velocity() const {
+    const S ramp_time = settings_.reversal_strain / settings_.strain_rate;
+    if (segment_time_ >= ramp_time) return ramp_to_;
+    const S w = S(0.5) * (S(1) - std::cos(pi<S> * segment_time_ / ramp_time));
+    return ramp_from_ + (ramp_to_ - ramp_from_) * w;
   }
 
   bool segment_done() const {
@@ -186,6 +203,8 @@ private:
       if (protocol_.segments[segment_].kind == SegmentKind::unload_to_stress) ++cycle_;
       start_segment(segment_ + 1);
       changed_ = true;
+    } else if (!finished()) {
+      top_.set_velocity(platen_velocity());
     }
     top_.advance(dt);
     segment_time_ += dt;
@@ -201,6 +220,7 @@ private:
   std::vector<S> mantle_r0_;
   std::size_t segment_ = 0, cycle_ = 1;
   S segment_time_ = 0;
+  S ramp_from_ = 0, ramp_to_ = 0;  // platen velocities at the ends of the segment's ramp
   bool changed_ = false;
 };
 

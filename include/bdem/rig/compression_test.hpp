@@ -17,6 +17,7 @@ struct CompressionTestSettings {
   double damping = 0.3;          // local (Cundall) damping
   double mass_scaling = 1;       // density factor, reported in every summary
   double strain_rate = 1;        // platen speed / H0 [1/s]
+  double reversal_strain = 0;    // strain of the platen's speed ramp at each segment start (RigSettings)
   double time_step_safety = 0.3;
   std::uint64_t output_every = 100;  // curve row interval [steps]
 };
@@ -42,6 +43,7 @@ inline ConcreteCompressionTest make_concrete_test(const Packing<double>& packing
   t.bonds0 = t.sim->create_bonds(model.bonding);
   RigSettings<double> rs;
   rs.strain_rate = settings.strain_rate;
+  rs.reversal_strain = settings.reversal_strain;
   if (packing.domain.kind == "cylinder") {
     const double d = packing.domain.get("diameter");
     rs.area = pi<double> * 0.25 * d * d;
