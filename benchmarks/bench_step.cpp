@@ -6,7 +6,7 @@
 //
 //   bench_step [--scale S] [--steps K] [--repeat R] [--warmup W] [--threads T]
 //              [--shuffle] [--no-reorder] [--packing-cache DIR] [--seed N]
-//              [--packing FILE] [--gamma G] [--scheme S]
+//              [--packing FILE] [--gamma G] [--scheme S] [--phases]
 //
 // Each of the R repeats times K consecutive steps; the median repeat is
 // reported (the machine is shared: medians, not means). Per-step cost is
@@ -15,6 +15,8 @@
 //                  packing in no spatial order costs);
 //   --no-reorder   do not call Simulation::reorder_particles() (engines
 //                  that have it: space-filling-curve order at set-up);
+//   --phases       time the phases of the step (wall time per phase; adds
+//                  clock reads, so the step figures are not the headline ones);
 //   --scheme S     force scheme: automatic (default), direct (one thread,
 //                  scatter) or gather (two-pass, any thread count).
 // The packing is cached as text under --packing-cache (default: the
@@ -53,7 +55,7 @@ struct Options {
   double scale = 1;
   long steps = 500, repeat = 5, warmup = 300;
   int threads = 0;
-  bool shuffle = false, reorder = true;
+  bool shuffle = false, reorder = true, phases = false;
   std::string scheme = "automatic";
   std::string packing;  // a packing file instead of a generated cylinder
   double gamma = 0.5;   // bonding range of Eq. 1 (examples/configs/cyclic_default.json)
@@ -76,6 +78,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--threads") o.threads = std::stoi(value());
     else if (a == "--shuffle") o.shuffle = true;
     else if (a == "--no-reorder") o.reorder = false;
+    else if (a == "--phases") o.phases = true;
     else if (a == "--scheme") o.scheme = value();
     else if (a == "--packing") o.packing = value();
     else if (a == "--gamma") o.gamma = std::stod(value());
@@ -168,6 +171,9 @@ int main(int argc, char** argv) try {
   bdem::CompressionRig<bdem::ConcreteSimulation> rig(sim, bdem::Protocol::monotonic(3 * 0.0022),
                                                      rs, model.platen);
   const double dt = sim.time_step();
+#if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
+  if (o.phases) sim.enable_phase_timing();
+#endif
 
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();

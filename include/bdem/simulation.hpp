@@ -1120,6 +1120,53 @@ private:
     }
   }
 
+  // The blocks each thread of a team works on. Particles are split into
+  // contiguous runs of blocks; a thread takes the bond (contact) blocks
+  // whose first interaction has its particle i in the thread's run, so the
+  // particles a thread integrates are mostly those whose bonds it
+  // evaluated and whose forces it gathers (fewer cache lines move between
+  // cores each step). Which thread runs a block does not change any result:
+  // every block writes its own outputs and partial sums.
+  struct TeamShare {
+    std::array<std::size_t, 2> particle_blocks{}, bond_blocks{}, contact_blocks{};
+  };
+  void share_blocks(int threads, std::size_t particle_blocks, std::size_t contact_blocks) {
+    const std::size_t T = std::size_t(threads);
+    team_share_.assign(T, TeamShare{});
+    // First block of an interaction list whose first item's particle i is
+    // at or past `first_particle`; when the list is not sorted by i (no
+    // reordering) and that would leave the threads unequal shares, the even
+    // split by count instead.
+    auto split = [T](const Index* item_i, std::size_t blocks, std::size_t t,
+                     std::size_t first_particle, auto item_at) {
+      const std::size_t even = (t + 1) * blocks / T;
+      std::size_t k = 0;
+      while (k < blocks && item_i[item_at(k * reduction_block)] < first_particle) ++k;
+      const std::size_t slack = std::max<std::size_t>(1, blocks / (8 * T));
+      return (k + slack < even || k > even + slack) ? even : k;
+    };
+    const std::size_t bond_blocks = block_count(bonds_.size());
+    auto bond_at = [](std::size_t b) { return b; };
+    auto contact_at = [this](std::size_t a) { return std::size_t(active_[a]); };
+    std::size_t b = 0, c = 0;
+    for (std::size_t t = 0; t < T; ++t) {
+      TeamShare& share = team_share_[t];
+      share.particle_blocks = {t * particle_blocks / T, (t + 1) * particle_blocks / T};
+      share.bond_blocks[0] = b;
+      share.contact_blocks[0] = c;
+      if (t + 1 < T) {
+        const std::size_t next = share.particle_blocks[1] * reduction_block;
+        b = std::max(b, split(bonds_.i.data(), bond_blocks, t, next, bond_at));
+        c = std::max(c, split(contacts_.i.data(), contact_blocks, t, next, contact_at));
+      } else {
+        b = bond_blocks;
+        c = contact_blocks;
+      }
+      share.bond_blocks[1] = b;
+      share.contact_blocks[1] = c;
+    }
+  }
+
   static constexpr bool integrator_has_blocks = requires(
       ParticleStore<S>& p, S dt, const IntegratorSettings<S>& set, std::size_t k, S* partial) {
     IntegratorType::advance_block(p, dt, set, k, k, partial);
@@ -1153,6 +1200,7 @@ private:
     const std::size_t contact_blocks = block_count(active_.size());
     integrator_partial_.resize(4 * particle_blocks);
     breakages_.clear();
+    if (threads > 1) share_blocks(threads, particle_blocks, contact_blocks);
     const bool timed = clock.on();
     std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{};
     [[maybe_unused]] int broke = 0;  // set inside the OpenMP region only
@@ -1209,9 +1257,10 @@ private:
 #ifdef _OPENMP
 #pragma omp parallel num_threads(threads)
       {
-        auto& broken = team_broken_[std::size_t(omp_get_thread_num())];
-#pragma omp for schedule(static) nowait
-        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(bond_blocks); ++k) bonds(std::size_t(k), broken);
+        const std::size_t t = std::size_t(omp_get_thread_num());
+        auto& broken = team_broken_[t];
+        const TeamShare& mine = team_share_[t];
+        for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k) bonds(k, broken);
         if (!broken.empty()) {
 #pragma omp atomic write
           broke = 1;
@@ -1221,8 +1270,8 @@ private:
 #pragma omp master
           t_bonds = std::chrono::steady_clock::now();
         }
-#pragma omp for schedule(static)
-        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(contact_blocks); ++k) contacts(std::size_t(k));
+        for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k) contacts(k);
+#pragma omp barrier
         int any;
 #pragma omp atomic read
         any = broke;
@@ -1230,13 +1279,12 @@ private:
 #pragma omp single
           breakage();
         }
-#pragma omp for schedule(static)
-        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(particle_blocks); ++k) gather(std::size_t(k));
+        for (std::size_t k = mine.particle_blocks[0]; k < mine.particle_blocks[1]; ++k) gather(k);
+#pragma omp barrier
 #pragma omp single
         boundaries();
         if constexpr (integrator_has_blocks) {
-#pragma omp for schedule(static) nowait
-          for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(particle_blocks); ++k) integrate(std::size_t(k));
+          for (std::size_t k = mine.particle_blocks[0]; k < mine.particle_blocks[1]; ++k) integrate(k);
         }
       }
 #endif
@@ -1276,6 +1324,7 @@ private:
   std::vector<std::uint8_t> remove_;
   std::vector<Breakage> breakages_;
   std::vector<std::vector<Breakage>> team_broken_;
+  std::vector<TeamShare> team_share_;
   std::vector<S> bond_partial_, contact_energy_, integrator_partial_, strain_normal_;
   mutable bool bond_energy_stale_ = false;
   std::vector<Index> previous_active_, freed_;

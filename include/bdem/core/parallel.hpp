@@ -22,7 +22,9 @@
 
 namespace bdem {
 
-inline constexpr std::size_t reduction_block = 1024;
+// 256: small enough that a sample of a few thousand particles splits into
+// near-equal halves (a block is the unit of the static schedule).
+inline constexpr std::size_t reduction_block = 256;
 
 inline std::size_t block_count(std::size_t n, std::size_t block = reduction_block) {
   return (n + block - 1) / block;
