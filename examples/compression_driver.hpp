@@ -60,6 +60,8 @@ struct RunConfig {
   bdem::ConcreteParameters model;
   double damping = 0.3, mass_scaling = 1, strain_rate = 0.1, time_step_safety = 0.3;
   double reversal_strain = 0;          // platen speed ramp at each segment start (RigSettings)
+  double time_step_target = 0;         // > 0: per-particle mass scaling to this step [s]
+  bool adaptive_time_step = false;     // renew the step estimate as contacts form and bonds break
   long output_every = 100;
   bool vtk = true;
   // Checkpoints (docs/RELIABILITY.md): every this many steps (0: not by
@@ -141,6 +143,8 @@ inline void read_config(const std::string& path, RunConfig& c) {
     c.strain_rate = s.number("strain_rate", c.strain_rate, positive());
     c.reversal_strain = s.number("reversal_strain", c.reversal_strain, Range{0, 0.1, true, true});
     c.time_step_safety = s.number("time_step_safety", c.time_step_safety, Range{0, 1, false, true});
+    c.time_step_target = s.number("time_step_target", c.time_step_target, Range{0, 1, true, false});
+    c.adaptive_time_step = s.boolean("adaptive_time_step", c.adaptive_time_step);
     c.output_every = s.integer("output_every", c.output_every, 1, LONG_MAX);
     c.vtk = s.boolean("vtk", c.vtk);
     c.checkpoint_every = s.integer("checkpoint_every", c.checkpoint_every);
@@ -212,6 +216,8 @@ inline Json config_json(const RunConfig& c, bool cyclic, const std::vector<doubl
   j["run"] = Json{{"damping", c.damping}, {"mass_scaling", c.mass_scaling},
                   {"strain_rate", c.strain_rate}, {"reversal_strain", c.reversal_strain},
                   {"time_step_safety", c.time_step_safety},
+                  {"time_step_target", c.time_step_target},
+                  {"adaptive_time_step", c.adaptive_time_step},
                   {"output_every", c.output_every}, {"vtk", c.vtk},
                   {"checkpoint_every", c.checkpoint_every}, {"checkpoint_minutes", c.checkpoint_minutes},
                   {"guard_max_move", c.guard_max_move}};
@@ -354,6 +360,8 @@ inline bdem::CompressionTestSettings test_settings(const RunConfig& c) {
   t.strain_rate = c.strain_rate;
   t.reversal_strain = c.reversal_strain;
   t.time_step_safety = c.time_step_safety;
+  t.time_step_target = c.time_step_target;
+  t.adaptive_time_step = c.adaptive_time_step;
   t.output_every = std::uint64_t(c.output_every);
   return t;
 }
@@ -784,6 +792,9 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["dt"] = dt;
     s["mass_scaling"] = cfg.mass_scaling;
     s["strain_rate"] = cfg.strain_rate;
+    s["time_step_target"] = cfg.time_step_target;
+    s["adaptive_time_step"] = cfg.adaptive_time_step;
+    s["added_mass_fraction"] = sim.added_mass_fraction();
     s["reversal_strain"] = cfg.reversal_strain;
     s["damping"] = cfg.damping;
     s["threads"] = threads;

@@ -87,6 +87,21 @@ int main() {
     CHECK_THROWS_WITH(read("toplevel.json", "[1, 2]"), "toplevel.json: the top level: expected an object",
                       "found an array");
   }
+  std::puts("run keys of the speed ramp and the time-step tools: read, passed on, range-checked");
+  {
+    const auto c = read("tools.json", "{\"run\": {\"reversal_strain\": 2e-4, \"time_step_target\": 5e-8,"
+                                      " \"adaptive_time_step\": true}}");
+    const auto t = driver::test_settings(c);
+    CHECK(t.reversal_strain == 2e-4 && t.time_step_target == 5e-8 && t.adaptive_time_step);
+    const auto d = read("tools_default.json", "{\"run\": {}}");
+    CHECK(d.reversal_strain == 0 && d.time_step_target == 0 && !d.adaptive_time_step);
+    CHECK_THROWS_WITH(read("ramp.json", "{\"run\": {\"reversal_strain\": -1e-4}}"),
+                      "key 'run.reversal_strain'", "-0.0001");
+    CHECK_THROWS_WITH(read("target.json", "{\"run\": {\"time_step_target\": -1}}"),
+                      "key 'run.time_step_target'");
+    CHECK_THROWS_WITH(read("adaptive.json", "{\"run\": {\"adaptive_time_step\": 1}}"),
+                      "key 'run.adaptive_time_step': expected true or false");
+  }
   std::puts("integer too large for the reader");
   CHECK_THROWS_WITH(read("big.json", "{\"run\": {\"output_every\": 18446744073709551615}}"),
                     "key 'run.output_every': expected an integer <=");

@@ -19,6 +19,8 @@ struct CompressionTestSettings {
   double strain_rate = 1;        // platen speed / H0 [1/s]
   double reversal_strain = 0;    // strain of the platen's speed ramp at each segment start (RigSettings)
   double time_step_safety = 0.3;
+  double time_step_target = 0;   // > 0: per-particle mass scaling to this step [s] (SimulationSettings)
+  bool adaptive_time_step = false;   // renew the step estimate as contacts form and bonds break
   std::uint64_t output_every = 100;  // curve row interval [steps]
 };
 
@@ -37,6 +39,8 @@ inline ConcreteCompressionTest make_concrete_test(const Packing<double>& packing
   ss.local_damping = settings.damping;
   ss.mass_scaling = settings.mass_scaling;
   ss.time_step_safety = settings.time_step_safety;
+  ss.time_step_target = settings.time_step_target;
+  ss.adaptive_time_step = settings.adaptive_time_step;
   ConcreteCompressionTest t;
   t.sim = std::make_unique<ConcreteSimulation>(concrete_particles(packing, model),
                                                make_concrete_table(model), ss);
