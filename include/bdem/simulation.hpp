@@ -857,29 +857,42 @@ private:
 #if defined(BDEM_HAS_PAIR_KINEMATICS_X2) && !defined(BDEM_NO_X2)
     if constexpr (std::is_same_v<S, double>) {
       // Two bonds at a time, one per SSE2 lane, for everything but the law:
-      // the same operations per bond, so bit-identical to one().
+      // the same operations per bond, so bit-identical to one(). In batches:
+      // first the kinematics and strains of up to `batch` bonds, then their
+      // laws, forces and outputs in bond order. The kinematics of one bond is
+      // a chain of dependent square roots and divisions; a batch gives the
+      // core several independent chains to overlap, which the interleaved
+      // law code between two bonds does not (same results, reordered work).
       using detail::Lanes;
       using detail::lanes;
-      PairFrame<S> f[2];
-      BondStrain<S> e[2];
+      constexpr std::size_t batch = 16;
+      PairFrame<S> fb[batch];
+      BondStrain<S> eb[batch];
       BondStress<S> st[2];
       Vec3<S> F[2], Tj[2], Ti[2];
-      for (; b + 1 < b1; b += 2) {
-        const Index i0 = bi[b], j0 = bj[b], i1 = bi[b + 1], j1 = bj[b + 1];
-        Vec3<S> u0 = shear[b], u1 = shear[b + 1];
-        pair_kinematics_x2({&x[i0], &x[j0], &v[i0], &v[j0], &w[i0], &w[j0], branch[b]},
-                           {&x[i1], &x[j1], &v[i1], &v[j1], &w[i1], &w[j1], branch[b + 1]}, dt, f[0],
-                           f[1], u0, u1);
-        {
-          const Lanes l0 = lanes(length0[b], length0[b + 1]);
-          detail::store((lanes(f[0].distance, f[1].distance) - l0) / l0, e[0].normal, e[1].normal);
-          for (int k = 0; k < 3; ++k) detail::store(lanes(u0[k], u1[k]) / l0, e[0].shear[k], e[1].shear[k]);
+      while (b + 1 < b1) {
+        const std::size_t n = std::min(batch, (b1 - b) & ~std::size_t(1));
+        for (std::size_t q = 0; q < n; q += 2) {
+          const std::size_t c = b + q;
+          const Index i0 = bi[c], j0 = bj[c], i1 = bi[c + 1], j1 = bj[c + 1];
+          Vec3<S> u0 = shear[c], u1 = shear[c + 1];
+          pair_kinematics_x2({&x[i0], &x[j0], &v[i0], &v[j0], &w[i0], &w[j0], branch[c]},
+                             {&x[i1], &x[j1], &v[i1], &v[j1], &w[i1], &w[j1], branch[c + 1]}, dt,
+                             fb[q], fb[q + 1], u0, u1);
+          const Lanes l0 = lanes(length0[c], length0[c + 1]);
+          detail::store((lanes(fb[q].distance, fb[q + 1].distance) - l0) / l0, eb[q].normal,
+                        eb[q + 1].normal);
+          for (int k = 0; k < 3; ++k)
+            detail::store(lanes(u0[k], u1[k]) / l0, eb[q].shear[k], eb[q + 1].shear[k]);
         }
-        st[0] = BondLawType::respond(params_of[pair[b]], state[b], e[0]);
-        st[1] = BondLawType::respond(params_of[pair[b + 1]], state[b + 1], e[1]);
-        {
+        for (std::size_t q = 0; q < n; q += 2) {
+          const std::size_t c = b + q;
+          const PairFrame<S>* const f = &fb[q];
+          BondStrain<S>* const e = &eb[q];
+          st[0] = BondLawType::respond(params_of[pair[c]], state[c], e[0]);
+          st[1] = BondLawType::respond(params_of[pair[c + 1]], state[c + 1], e[1]);
           // force_j = -area (sigma_n n + tau); torques arm x force_j.
-          const Lanes minus_area = lanes(-area_of[b], -area_of[b + 1]);
+          const Lanes minus_area = lanes(-area_of[c], -area_of[c + 1]);
           const Lanes sn = lanes(st[0].normal, st[1].normal);
           Lanes fc[3], aj[3], ai[3];
           for (int k = 0; k < 3; ++k) {
@@ -894,9 +907,10 @@ private:
             detail::store(aj[k1] * fc[k2] - aj[k2] * fc[k1], Tj[0][k], Tj[1][k]);
             detail::store(ai[k1] * fc[k2] - ai[k2] * fc[k1], Ti[0][k], Ti[1][k]);
           }
+          finish(c, f[0], e[0], st[0], F[0], Tj[0], Ti[0]);
+          finish(c + 1, f[1], e[1], st[1], F[1], Tj[1], Ti[1]);
         }
-        finish(b, f[0], e[0], st[0], F[0], Tj[0], Ti[0]);
-        finish(b + 1, f[1], e[1], st[1], F[1], Tj[1], Ti[1]);
+        b += n;
       }
     }
 #endif
