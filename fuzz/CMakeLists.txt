@@ -1,6 +1,6 @@
 # libFuzzer targets for every reader of user input (scripts/fuzz.sh builds
-# and runs them): the packing text, the protocol text and the drivers' JSON
-# parameter files. Only with -DBDEM_BUILD_FUZZERS=ON and clang.
+# and runs them): the packing text, the protocol text, the drivers' JSON
+# parameter files and the checkpoint files of --resume. Only with -DBDEM_BUILD_FUZZERS=ON and clang.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "BDEM_BUILD_FUZZERS needs clang (libFuzzer): configure with "
                   "-DCMAKE_CXX_COMPILER=clang++; the fuzz targets are not built")
@@ -19,6 +19,7 @@ endfunction()
 
 bdem_add_fuzzer(fuzz_packing_text)
 bdem_add_fuzzer(fuzz_protocol_text)
+bdem_add_fuzzer(fuzz_checkpoint)
 find_package(nlohmann_json 3 QUIET)
 if(nlohmann_json_FOUND)
   bdem_add_fuzzer(fuzz_json_config nlohmann_json::nlohmann_json)

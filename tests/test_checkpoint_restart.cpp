@@ -143,6 +143,38 @@ int main() {
     CHECK(t.sim->bonds().broken.size() == reference.sim->bonds().broken.size());
   }
 
+  std::puts("flags and empty vectors (found by fuzz_checkpoint): round trip, a flag byte of 45 refused");
+  {
+    CheckpointWriter w;
+    bool flag = true;
+    std::vector<double> empty;
+    std::vector<std::uint8_t> none;
+    w.section("unit");
+    w(flag);
+    w(empty);
+    w(none);
+    {
+      CheckpointReader r(w.file(), "unit.bin");
+      bool f2 = false;
+      std::vector<double> e2{1.0};
+      std::vector<std::uint8_t> n2{7};
+      r.section("unit");
+      r(f2);
+      r(e2);
+      r(n2);
+      r.finish();
+      CHECK(f2 && e2.empty() && n2.empty());
+    }
+    // The flag is the byte after the section tag (8-byte length + "unit").
+    std::string payload = w.payload();
+    payload[8 + 4] = char(45);
+    CheckpointWriter bad;
+    bad.bytes(payload.data(), payload.size());
+    CheckpointReader r(bad.file(), "unit.bin");
+    bool f3 = false;
+    r.section("unit");
+    CHECK_THROWS_WITH(r(f3), "unit.bin", "corrupt: a flag in section 'unit' is 45, not 0 or 1");
+  }
   std::puts("damaged and foreign checkpoints are refused");
   {
     const std::string good = read_bytes(file);

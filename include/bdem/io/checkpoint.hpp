@@ -78,7 +78,9 @@ class CheckpointWriter {
 public:
   static constexpr bool loading = false;
 
-  void bytes(const void* p, std::size_t n) { payload_.append(static_cast<const char*>(p), n); }
+  void bytes(const void* p, std::size_t n) {
+    if (n > 0) payload_.append(static_cast<const char*>(p), n);  // an empty vector's data() may be null
+  }
 
   template <class T>
   void operator()(const T& v) {
@@ -174,6 +176,7 @@ public:
     if (n > data_.size() - at_)
       fail(detail::concat("truncated in section '", section_, "': ", n, " bytes wanted at offset ",
                           at_, ", ", data_.size() - at_, " left"));
+    if (n == 0) return;  // an empty vector's data() may be null (found by fuzz_checkpoint)
     std::memcpy(p, data_.data() + at_, n);
     at_ += n;
   }
@@ -182,6 +185,12 @@ public:
   void operator()(T& v) {
     if constexpr (detail::has_checkpoint_member<T, CheckpointReader>) {
       v.checkpoint(*this);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      // A bool's bytes other than 0 and 1 are not a bool (found by fuzz_checkpoint).
+      unsigned char b = 0;
+      bytes(&b, 1);
+      if (b > 1) fail(detail::concat("corrupt: a flag in section '", section_, "' is ", int(b), ", not 0 or 1"));
+      v = b == 1;
     } else if constexpr (detail::raw_bytes<T>) {
       bytes(&v, sizeof v);
     } else {
