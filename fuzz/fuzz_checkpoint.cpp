@@ -50,16 +50,12 @@ bdem::ConcreteCompressionTest make_test() {
   return bdem::make_concrete_test(column(), bdem::ConcreteParameters{}, protocol(), settings());
 }
 
+// The payload in a valid file: the writer's own header (magic, version,
+// byte order, size, checksum).
 std::string with_header(const std::string& payload) {
-  std::string out(bdem::checkpoint_header_size, '\0');
-  const std::uint64_t size = payload.size();
-  const std::uint64_t sum = bdem::detail::fnv1a64(payload.data(), payload.size());
-  std::memcpy(&out[0], bdem::checkpoint_magic, 8);
-  std::memcpy(&out[8], &bdem::checkpoint_format_version, 4);
-  std::memcpy(&out[12], &bdem::checkpoint_byte_order, 4);
-  std::memcpy(&out[16], &size, 8);
-  std::memcpy(&out[24], &sum, 8);
-  return out + payload;
+  bdem::CheckpointWriter w;
+  w.bytes(payload.data(), payload.size());
+  return w.file();
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <bdem/bdem.hpp>
 #include <bdem/packing/generator.hpp>
 
+#include <cmath>
+
 namespace fixtures {
 
 struct ElasticModel {
@@ -21,6 +23,21 @@ inline ElasticTable one_phase_table(double young = 1e9, double alpha = 0.3, doub
   table.set_bond(0, 0, {young, alpha});
   table.set_contact_all({young, 0.5, friction});
   return table;
+}
+
+// Spheres of radius r on a simple cubic lattice (spacing 2 r): the points
+// with hypot(x, y) <= cells r, in `layers` layers from z = r up (a small
+// cylinder for rig tests).
+inline bdem::ParticleStore<double> lattice_cylinder(double r, int cells, int layers,
+                                                    double density = 2400) {
+  bdem::ParticleStore<double> p;
+  for (int a = -cells; a <= cells; ++a)
+    for (int b = -cells; b <= cells; ++b)
+      for (int c = 0; c < layers; ++c) {
+        const bdem::Vec3<double> x(2 * r * a, 2 * r * b, 2 * r * c + r);
+        if (std::hypot(x.x(), x.y()) <= cells * r) p.add(x, r, density, 0);
+      }
+  return p;
 }
 
 // A small two-phase concrete cylinder (Fuller-graded aggregates, mortar

@@ -17,14 +17,8 @@ using Sim = Simulation<fixtures::ElasticModel>;
 
 int main() {
   const double r = 1e-3, young = 10e9, alpha = 0.5;
-  ParticleStore<double> p;
   // Simple cubic lattice inside a cylinder of radius 5 r, height 24 r.
-  for (int a = -5; a <= 5; ++a)
-    for (int b = -5; b <= 5; ++b)
-      for (int c = 0; c < 12; ++c) {
-        const Vec x(2 * r * a, 2 * r * b, 2 * r * c + r);
-        if (std::hypot(x.x(), x.y()) <= 5 * r) p.add(x, r, 2400, 0);
-      }
+  const ParticleStore<double> p = fixtures::lattice_cylinder(r, 5, 12);
   SimulationSettings<double> settings;
   settings.local_damping = 0.3;
   Sim sim(p, fixtures::one_phase_table(young, alpha), settings);

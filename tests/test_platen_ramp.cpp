@@ -30,13 +30,7 @@ struct Trace {
 
 Trace run(double reversal_strain) {
   const double r = 1e-3, young = 10e9;
-  ParticleStore<double> p;
-  for (int a = -3; a <= 3; ++a)
-    for (int b = -3; b <= 3; ++b)
-      for (int c = 0; c < 8; ++c) {
-        const Vec x(2 * r * a, 2 * r * b, 2 * r * c + r);
-        if (std::hypot(x.x(), x.y()) <= 3 * r) p.add(x, r, 2400, 0);
-      }
+  const ParticleStore<double> p = fixtures::lattice_cylinder(r, 3, 8);
   SimulationSettings<double> settings;
   settings.local_damping = 0.3;
   Sim sim(p, fixtures::one_phase_table(young, 0.5), settings);
