@@ -135,6 +135,9 @@ inline void read_config(const std::string& path, RunConfig& c) {
     c.model.bonding.lambda_b = s.number("lambda_b", c.model.bonding.lambda_b, positive());
     c.model.aggregate_density = s.number("aggregate_density", c.model.aggregate_density, positive());
     c.model.mortar_density = s.number("mortar_density", c.model.mortar_density, positive());
+    auto caps = s.section("caps");
+    c.model.caps.depth = caps.number("depth", c.model.caps.depth, non_negative());
+    c.model.caps.strength_factor = caps.number("strength_factor", c.model.caps.strength_factor, Range{1});
   }
   {
     auto s = root.section("run");
@@ -212,7 +215,9 @@ inline Json config_json(const RunConfig& c, bool cyclic, const std::vector<doubl
                     {"contact", contact_json(c.model.contact)}, {"platen", contact_json(c.model.platen)},
                     {"gamma", c.model.bonding.gamma}, {"lambda_b", c.model.bonding.lambda_b},
                     {"aggregate_density", c.model.aggregate_density},
-                    {"mortar_density", c.model.mortar_density}};
+                    {"mortar_density", c.model.mortar_density},
+                    {"caps", Json{{"depth", c.model.caps.depth},
+                                  {"strength_factor", c.model.caps.strength_factor}}}};
   j["run"] = Json{{"damping", c.damping}, {"mass_scaling", c.mass_scaling},
                   {"strain_rate", c.strain_rate}, {"reversal_strain", c.reversal_strain},
                   {"time_step_safety", c.time_step_safety},
@@ -574,16 +579,23 @@ inline int run(int argc, char** argv, bool cyclic) {
     d.initial_counts = bdem::bond_counts(sim.particles().size(), sim.bonds());
   }
   const double dt = sim.time_step();
-  std::size_t per_phase[2] = {0, 0};
+  std::vector<std::size_t> per_phase(sim.table().phase_count(), 0);
   for (auto ph : sim.particles().phase) ++per_phase[ph];
   const auto names = bdem::pair_names(sim.table());
   std::vector<std::size_t> bonds_per_pair(sim.table().pair_count(), 0);
   for (auto k : sim.bonds().pair) ++bonds_per_pair[k];
   const std::size_t itz = bonds_per_pair[sim.table().pair(0, 1)], mm = bonds_per_pair[sim.table().pair(1, 1)];
+  const std::size_t caps = cfg.model.caps.enabled() ? per_phase[bdem::concrete_cap_phase] : 0;
+  const std::size_t cap_bonds = std::size_t(d.bonds0) - itz - mm;
   std::printf("sample: %zu aggregate + %zu mortar particles, %zu bonds (%zu ITZ, %zu MM%s), "
               "H0 %.4g m, A0 %.4g m^2\n",
-              per_phase[0], per_phase[1], std::size_t(d.bonds0), itz, mm, restored ? " intact now" : "",
+              per_phase[0], per_phase[1] + caps, std::size_t(d.bonds0), itz, mm, restored ? " intact now" : "",
               rig.height0(), rig.area0());
+  if (cfg.model.caps.enabled())
+    std::printf("end caps: %zu mortar particles within %.3g m of the end faces, %zu cap bonds%s "
+                "(strengths x %.3g)\n",
+                caps, cfg.model.caps.depth, cap_bonds, restored ? " at the start" : "",
+                cfg.model.caps.strength_factor);
   std::printf("run: dt %.3g s (safety %.2g, mass scaling %.3g), strain rate %.3g /s (reversal ramp %.3g), damping %.2g, "
               "%d thread(s), %zu protocol segments\n",
               dt, cfg.time_step_safety, cfg.mass_scaling, cfg.strain_rate, cfg.reversal_strain, cfg.damping, threads,
@@ -783,10 +795,14 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["interrupted"] = interrupted;
     s["particles"] = sim.particles().size();
     s["aggregate_particles"] = per_phase[0];
-    s["mortar_particles"] = per_phase[1];
+    s["mortar_particles"] = per_phase[1] + caps;
+    s["cap_particles"] = caps;
+    s["caps_depth"] = cfg.model.caps.depth;
+    s["caps_strength_factor"] = cfg.model.caps.strength_factor;
     s["bonds"] = d.bonds0;
     s["bonds_ITZ"] = itz;
     s["bonds_MM"] = mm;
+    s["bonds_cap"] = cap_bonds;
     s["bonds_broken"] = sim.bonds().broken.size();
     s["steps"] = sim.step_count();
     s["dt"] = dt;

@@ -102,6 +102,21 @@ int main() {
     CHECK_THROWS_WITH(read("adaptive.json", "{\"run\": {\"adaptive_time_step\": 1}}"),
                       "key 'run.adaptive_time_step': expected true or false");
   }
+  std::puts("end caps: read, written back, range-checked");
+  {
+    const auto c = read("caps.json", "{\"model\": {\"caps\": {\"depth\": 0.004, \"strength_factor\": 5}}}");
+    CHECK(c.model.caps.depth == 0.004 && c.model.caps.strength_factor == 5);
+    const auto back = driver::config_json(c, false, {}, 0, 0.006);
+    CHECK(back["model"]["caps"]["depth"] == 0.004 && back["model"]["caps"]["strength_factor"] == 5.0);
+    const auto d = read("caps_default.json", "{\"model\": {}}");
+    CHECK(d.model.caps.depth == 0 && !d.model.caps.enabled());
+    CHECK_THROWS_WITH(read("caps_depth.json", "{\"model\": {\"caps\": {\"depth\": -0.001}}}"),
+                      "key 'model.caps.depth'", "-0.001");
+    CHECK_THROWS_WITH(read("caps_factor.json", "{\"model\": {\"caps\": {\"strength_factor\": 0.5}}}"),
+                      "key 'model.caps.strength_factor'", "[1, inf)");
+    CHECK_THROWS_WITH(read("caps_key.json", "{\"model\": {\"caps\": {\"thickness\": 0.004}}}"),
+                      "unknown key 'model.caps.thickness'", "depth, strength_factor");
+  }
   std::puts("integer too large for the reader");
   CHECK_THROWS_WITH(read("big.json", "{\"run\": {\"output_every\": 18446744073709551615}}"),
                     "key 'run.output_every': expected an integer <=");
