@@ -360,6 +360,32 @@ void slip_direction() {
   near(d.stress().shear.norm(), p.cohesion * hs(p, 1e-3) - p.alpha * p.E_b * 0.5e-4 * 1.0,
        p.cohesion, "shear unloads elastically");
 }
+
+// Cohesion is lost with the largest net shear displacement, not with the
+// distance slid: slipping back (a reversal, as in an unload-reload cycle)
+// leaves D_s where it was until the total shear strain exceeds its largest
+// magnitude so far. Pure shear (sigma_n = 0), so kappa_s = max |gamma|.
+void reversed_slip() {
+  P p = base(bdem::SofteningShape::linear);  // gamma_0 = 6e-4, softening 5e-4
+  Driver d(p);
+  d.ramp({0.0, V(8e-4, 0, 0)}, 200);
+  const double D1 = 1 - hs(p, 8e-4);
+  near(d.state().D_s, D1, 1, "D_s at +8e-4");
+  const double slip1 = d.state().slip;
+  d.ramp({0.0, V(-8e-4, 0, 0)}, 400);  // slips the other way
+  check(d.state().slip > slip1 + 1e-4, "slip path grows on the reversal", d.state().slip, slip1);
+  near(d.state().D_s, D1, 1, "D_s unchanged after slipping back to -8e-4");
+  near(d.state().kappa_s, 8e-4, 1e-3, "kappa_s = largest |gamma|");
+  near(d.stress().shear.norm(), (1 - D1) * p.cohesion, p.cohesion, "limit at -8e-4: the cohesion left");
+  d.ramp({0.0, V(8e-4, 0, 0)}, 400);
+  near(d.state().D_s, D1, 1, "D_s unchanged after slipping forth to +8e-4");
+  d.ramp({0.0, V(9e-4, 0, 0)}, 50);  // past the largest: softening resumes
+  near(d.state().D_s, 1 - hs(p, 9e-4), 1, "D_s at +9e-4 on the monotonic envelope");
+  // Sideways: a total shear of the same magnitude in another direction
+  // is no new damage either; a larger one is.
+  d.ramp({0.0, V(0, 9e-4, 0)}, 400);
+  near(d.state().D_s, 1 - hs(p, 9e-4), 1, "D_s at the same |gamma| sideways");
+}
 }  // namespace
 
 int main() {
@@ -378,6 +404,7 @@ int main() {
   mixed_failure();
   damage_monotone();
   slip_direction();
+  reversed_slip();
   std::printf("%d checks, %d failures\n", checks, failures);
   return failures == 0 ? 0 : 1;
 }

@@ -88,12 +88,16 @@ public:
 
   // History per bond. kappa_t, kappa_c: largest tensile / compressive
   // envelope strains reached; kappa_s: largest cohesive shear strain
-  // (|gamma_el| + slip - mu_b <-sigma_n>/G at a slip step); slip: the
-  // accumulated slip (plastic shear strain magnitude). D_*: damages, kept so
-  // that the hot path evaluates no transcendental unless a kappa grows.
+  // (|gamma_el + gamma_p| - mu_b <-sigma_n>/G at a slip step); slip: the
+  // accumulated slip (path length of the plastic shear strain); gamma_p:
+  // the plastic shear strain vector (net slip, in the frame of the shear
+  // strain; not turned with the bond, docs/BOND-LAWS.md). D_*: damages,
+  // kept so that the hot path evaluates no transcendental unless a kappa
+  // grows.
   struct State {
     S kappa_t = S(0), kappa_c = S(0), kappa_s = S(0), slip = S(0);
     S D_t = S(0), D_c = S(0), D_s = S(0);
+    S gamma_p[3] = {S(0), S(0), S(0)};
   };
 
   // --- envelopes (closed forms, also used by the tests) -------------------
@@ -188,8 +192,13 @@ public:
     const S g2 = e.shear.squaredNorm();
     if (G * G * g2 > lim * lim) {
       const S g = std::sqrt(g2);
-      // Cohesive shear strain: a state function that grows only with slip.
-      const S kc = g + s.slip - p.mu_b * fr / G;
+      // Cohesive shear strain from the total shear strain (elastic trial +
+      // net slip): a state function that grows only with slip. Slip back
+      // towards the start does not raise it: cohesion is lost with the
+      // largest displacement, not with the distance slid to and fro.
+      const Vec3<S> total(e.shear[0] + s.gamma_p[0], e.shear[1] + s.gamma_p[1],
+                          e.shear[2] + s.gamma_p[2]);
+      const S kc = total.norm() - p.mu_b * fr / G;
       if (kc > s.kappa_s) {
         s.kappa_s = kc;
         s.D_s = std::max(s.D_s, S(1) - cohesion_fraction(p, kc));
@@ -197,6 +206,8 @@ public:
         lim = xi * p.cohesion + (p.mu_r + (p.mu_b - p.mu_r) * xi) * fr;
       }
       const S g_el = lim / G;
+      const S return_fraction = (g - g_el) / g;
+      for (int k = 0; k < 3; ++k) s.gamma_p[k] += return_fraction * e.shear[k];
       e.shear *= g_el / g;
       s.slip += g - g_el;
     }
