@@ -58,11 +58,14 @@ struct RunConfig {
   std::uint64_t packing_seed = 1;
   double packing_diameter = 0, packing_height = 0;  // > 0: override the preset's cylinder
   bdem::ConcreteParameters model;
-  double damping = 0.3, mass_scaling = 1, strain_rate = 0.1, time_step_safety = 0.3;
-  double reversal_strain = 0;          // platen speed ramp at each segment start (RigSettings)
-  double time_step_target = 0;         // > 0: per-particle mass scaling to this step [s]
-  bool adaptive_time_step = false;     // renew the step estimate as contacts form and bonds break
-  long output_every = 100;
+  // What the `run` keys set for the compression test (damping, strain
+  // rate, time step, output interval); the drivers' strain rate default is
+  // 0.1 /s.
+  bdem::CompressionTestSettings run = [] {
+    bdem::CompressionTestSettings t;
+    t.strain_rate = 0.1;
+    return t;
+  }();
   bool vtk = true;
   // Checkpoints (docs/RELIABILITY.md): every this many steps (0: not by
   // steps) and every this many minutes of wall time (0: not by time); also
@@ -141,14 +144,14 @@ inline void read_config(const std::string& path, RunConfig& c) {
   }
   {
     auto s = root.section("run");
-    c.damping = s.number("damping", c.damping, half_open(0, 1));
-    c.mass_scaling = s.number("mass_scaling", c.mass_scaling, positive());
-    c.strain_rate = s.number("strain_rate", c.strain_rate, positive());
-    c.reversal_strain = s.number("reversal_strain", c.reversal_strain, Range{0, 0.1, true, true});
-    c.time_step_safety = s.number("time_step_safety", c.time_step_safety, Range{0, 1, false, true});
-    c.time_step_target = s.number("time_step_target", c.time_step_target, Range{0, 1, true, false});
-    c.adaptive_time_step = s.boolean("adaptive_time_step", c.adaptive_time_step);
-    c.output_every = s.integer("output_every", c.output_every, 1, LONG_MAX);
+    c.run.damping = s.number("damping", c.run.damping, half_open(0, 1));
+    c.run.mass_scaling = s.number("mass_scaling", c.run.mass_scaling, positive());
+    c.run.strain_rate = s.number("strain_rate", c.run.strain_rate, positive());
+    c.run.reversal_strain = s.number("reversal_strain", c.run.reversal_strain, Range{0, 0.1, true, true});
+    c.run.time_step_safety = s.number("time_step_safety", c.run.time_step_safety, Range{0, 1, false, true});
+    c.run.time_step_target = s.number("time_step_target", c.run.time_step_target, Range{0, 1, true, false});
+    c.run.adaptive_time_step = s.boolean("adaptive_time_step", c.run.adaptive_time_step);
+    c.run.output_every = std::uint64_t(s.integer("output_every", long(c.run.output_every), 1, LONG_MAX));
     c.vtk = s.boolean("vtk", c.vtk);
     c.checkpoint_every = s.integer("checkpoint_every", c.checkpoint_every);
     if (c.checkpoint_every < 0) s.fail("checkpoint_every", "an integer >= 0 (steps; 0: off)");
@@ -218,12 +221,12 @@ inline Json config_json(const RunConfig& c, bool cyclic, const std::vector<doubl
                     {"mortar_density", c.model.mortar_density},
                     {"caps", Json{{"depth", c.model.caps.depth},
                                   {"strength_factor", c.model.caps.strength_factor}}}};
-  j["run"] = Json{{"damping", c.damping}, {"mass_scaling", c.mass_scaling},
-                  {"strain_rate", c.strain_rate}, {"reversal_strain", c.reversal_strain},
-                  {"time_step_safety", c.time_step_safety},
-                  {"time_step_target", c.time_step_target},
-                  {"adaptive_time_step", c.adaptive_time_step},
-                  {"output_every", c.output_every}, {"vtk", c.vtk},
+  j["run"] = Json{{"damping", c.run.damping}, {"mass_scaling", c.run.mass_scaling},
+                  {"strain_rate", c.run.strain_rate}, {"reversal_strain", c.run.reversal_strain},
+                  {"time_step_safety", c.run.time_step_safety},
+                  {"time_step_target", c.run.time_step_target},
+                  {"adaptive_time_step", c.run.adaptive_time_step},
+                  {"output_every", c.run.output_every}, {"vtk", c.vtk},
                   {"checkpoint_every", c.checkpoint_every}, {"checkpoint_minutes", c.checkpoint_minutes},
                   {"guard_max_move", c.guard_max_move}};
   if (cyclic)
@@ -358,22 +361,9 @@ inline bdem::Packing<double> load_packing(const RunConfig& cfg, bool verbose) {
   return packing;
 }
 
-inline bdem::CompressionTestSettings test_settings(const RunConfig& c) {
-  bdem::CompressionTestSettings t;
-  t.damping = c.damping;
-  t.mass_scaling = c.mass_scaling;
-  t.strain_rate = c.strain_rate;
-  t.reversal_strain = c.reversal_strain;
-  t.time_step_safety = c.time_step_safety;
-  t.time_step_target = c.time_step_target;
-  t.adaptive_time_step = c.adaptive_time_step;
-  t.output_every = std::uint64_t(c.output_every);
-  return t;
-}
-
 inline bdem::ConcreteCompressionTest make_test(const RunConfig& cfg, const bdem::Packing<double>& packing,
                                                const bdem::ConcreteParameters& model) {
-  return bdem::make_concrete_test(packing, model, cfg.protocol, test_settings(cfg));
+  return bdem::make_concrete_test(packing, model, cfg.protocol, cfg.run);
 }
 
 // run_protocol with a progress line (ETA) every 2 s and Ctrl-C handling
@@ -411,7 +401,7 @@ inline std::vector<bdem::CurveRow> run_with_progress(bdem::ConcreteCompressionTe
                 rig.strain(), rig.stress() / 1e6, sim.bonds().broken.size(), last_qs, 100 * f, eta);
     std::fflush(stdout);
   };
-  auto rows = bdem::run_protocol(t, std::uint64_t(cfg.output_every), record, step, &stop_requested);
+  auto rows = bdem::run_protocol(t, cfg.run.output_every, record, step, &stop_requested);
   std::printf("\n");
   return rows;
 }
@@ -598,7 +588,7 @@ inline int run(int argc, char** argv, bool cyclic) {
                 cfg.model.caps.strength_factor);
   std::printf("run: dt %.3g s (safety %.2g, mass scaling %.3g), strain rate %.3g /s (reversal ramp %.3g), damping %.2g, "
               "%d thread(s), %zu protocol segments\n",
-              dt, cfg.time_step_safety, cfg.mass_scaling, cfg.strain_rate, cfg.reversal_strain, cfg.damping, threads,
+              dt, cfg.run.time_step_safety, cfg.run.mass_scaling, cfg.run.strain_rate, cfg.run.reversal_strain, cfg.run.damping, threads,
               cfg.protocol.segments.size());
   std::fflush(stdout);
 
@@ -694,7 +684,7 @@ inline int run(int argc, char** argv, bool cyclic) {
   };
   // VTK frames on the envelope at these multiples of the nominal eps_c.
   const std::vector<double> frame_strains{0.5, 1.0, 1.5, 2.0, 3.0};
-  const std::uint64_t output_every = std::uint64_t(cfg.output_every);
+  const std::uint64_t output_every = cfg.run.output_every;
   auto last_checkpoint = std::chrono::steady_clock::now();
   auto last_print = last_checkpoint;
   double seg_strain = rig.strain(), seg_stress = rig.stress();
@@ -806,13 +796,13 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["bonds_broken"] = sim.bonds().broken.size();
     s["steps"] = sim.step_count();
     s["dt"] = dt;
-    s["mass_scaling"] = cfg.mass_scaling;
-    s["strain_rate"] = cfg.strain_rate;
-    s["time_step_target"] = cfg.time_step_target;
-    s["adaptive_time_step"] = cfg.adaptive_time_step;
+    s["mass_scaling"] = cfg.run.mass_scaling;
+    s["strain_rate"] = cfg.run.strain_rate;
+    s["time_step_target"] = cfg.run.time_step_target;
+    s["adaptive_time_step"] = cfg.run.adaptive_time_step;
     s["added_mass_fraction"] = sim.added_mass_fraction();
-    s["reversal_strain"] = cfg.reversal_strain;
-    s["damping"] = cfg.damping;
+    s["reversal_strain"] = cfg.run.reversal_strain;
+    s["damping"] = cfg.run.damping;
     s["threads"] = threads;
     s["wall_time_s"] = wall;
     s["resumed"] = resuming;

@@ -41,7 +41,7 @@ int main() {
   {
     const auto c = read("ok.json", "{ // parameters\n \"run\": {\"damping\": 0.2, \"vtk\": false},\n"
                                    " \"protocol\": {\"type\": \"monotonic\", \"final_strain\": 0.004}}\n");
-    CHECK(c.damping == 0.2 && !c.vtk && c.protocol.segments.size() == 1);
+    CHECK(c.run.damping == 0.2 && !c.vtk && c.protocol.segments.size() == 1);
   }
   std::puts("missing file, directory");
   {
@@ -91,10 +91,10 @@ int main() {
   {
     const auto c = read("tools.json", "{\"run\": {\"reversal_strain\": 2e-4, \"time_step_target\": 5e-8,"
                                       " \"adaptive_time_step\": true}}");
-    const auto t = driver::test_settings(c);
+    const auto& t = c.run;
     CHECK(t.reversal_strain == 2e-4 && t.time_step_target == 5e-8 && t.adaptive_time_step);
     const auto d = read("tools_default.json", "{\"run\": {}}");
-    CHECK(d.reversal_strain == 0 && d.time_step_target == 0 && !d.adaptive_time_step);
+    CHECK(d.run.reversal_strain == 0 && d.run.time_step_target == 0 && !d.run.adaptive_time_step && d.run.strain_rate == 0.1);
     CHECK_THROWS_WITH(read("ramp.json", "{\"run\": {\"reversal_strain\": -1e-4}}"),
                       "key 'run.reversal_strain'", "-0.0001");
     CHECK_THROWS_WITH(read("target.json", "{\"run\": {\"time_step_target\": -1}}"),
