@@ -251,12 +251,33 @@ void reorder_keeps_contacts() {
   CHECK(loose.active_contacts() > 0);
 }
 
+// A renumbering that swaps a bond's ends turns round everything measured
+// from i to j: the shear displacement and the cyclic law's net slip.
+void renumber_turns_direction_dependent_state() {
+  BondStore<double, CyclicDamageBond<double>::State> store;
+  store.add(0, 1, 0, 1e-3, 1e-6, 0.4);
+  store.shear_displacement[0] = Vec3<double>(1e-6, -2e-6, 0);
+  store.state[0].gamma_p[0] = 3e-4;
+  store.state[0].gamma_p[1] = -1e-4;
+  store.state[0].kappa_s = 5e-4;
+  store.renumber({1, 0});  // particle 0 becomes 1 and 1 becomes 0
+  CHECK(store.i[0] == 0 && store.j[0] == 1);
+  CHECK(store.shear_displacement[0] == Vec3<double>(-1e-6, 2e-6, 0));
+  CHECK(store.state[0].gamma_p[0] == -3e-4 && store.state[0].gamma_p[1] == 1e-4 &&
+        store.state[0].gamma_p[2] == 0);
+  CHECK(store.state[0].kappa_s == 5e-4);  // magnitudes stay
+  CHECK_NEAR(store.branch_i[0], 0.6, 1e-15);
+  store.renumber({0, 1});  // identity: nothing turns
+  CHECK(store.state[0].gamma_p[0] == -3e-4);
+}
+
 }  // namespace
 
 int main() {
   thread_count_independence();
   platen_scan();
   reorder_invariance();
+  renumber_turns_direction_dependent_state();
   reorder_keeps_contacts();
   return check::report("parallel_engine");
 }

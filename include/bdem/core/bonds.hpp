@@ -132,9 +132,12 @@ public:
     for (std::size_t b = 0; b < size(); ++b) {
       Index a = new_index[i[b]], c = new_index[j[b]];
       if (a > c) {
+        // i and j trade places: what is measured from i to j turns round,
+        // in the store and in a law state that keeps a direction.
         std::swap(a, c);
         branch_i[b] = S(1) - branch_i[b];
         shear_displacement[b] = -shear_displacement[b];
+        if constexpr (requires(State& st) { st.reverse_direction(); }) state[b].reverse_direction();
       }
       i[b] = a;
       j[b] = c;

@@ -98,6 +98,12 @@ public:
     S kappa_t = S(0), kappa_c = S(0), kappa_s = S(0), slip = S(0);
     S D_t = S(0), D_c = S(0), D_s = S(0);
     S gamma_p[3] = {S(0), S(0), S(0)};
+
+    // The bond's ends were swapped (BondStore::renumber): the net slip,
+    // measured like the shear displacement from i to j, turns round.
+    void reverse_direction() {
+      for (S& g : gamma_p) g = -g;
+    }
   };
 
   // --- envelopes (closed forms, also used by the tests) -------------------
