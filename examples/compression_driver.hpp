@@ -576,7 +576,10 @@ inline int run(int argc, char** argv, bool cyclic) {
   for (auto k : sim.bonds().pair) ++bonds_per_pair[k];
   const std::size_t itz = bonds_per_pair[sim.table().pair(0, 1)], mm = bonds_per_pair[sim.table().pair(1, 1)];
   const std::size_t caps = cfg.model.caps.enabled() ? per_phase[bdem::concrete_cap_phase] : 0;
-  const std::size_t cap_bonds = std::size_t(d.bonds0) - itz - mm;
+  std::size_t cap_bonds = 0;
+  if (cfg.model.caps.enabled())
+    for (bdem::PhaseId ph = 0; ph <= bdem::concrete_cap_phase; ++ph)
+      cap_bonds += bonds_per_pair[sim.table().pair(ph, bdem::concrete_cap_phase)];
   std::printf("sample: %zu aggregate + %zu mortar particles, %zu bonds (%zu ITZ, %zu MM%s), "
               "H0 %.4g m, A0 %.4g m^2\n",
               per_phase[0], per_phase[1] + caps, std::size_t(d.bonds0), itz, mm, restored ? " intact now" : "",
@@ -584,7 +587,7 @@ inline int run(int argc, char** argv, bool cyclic) {
   if (cfg.model.caps.enabled())
     std::printf("end caps: %zu mortar particles within %.3g m of the end faces, %zu cap bonds%s "
                 "(strengths x %.3g)\n",
-                caps, cfg.model.caps.depth, cap_bonds, restored ? " at the start" : "",
+                caps, cfg.model.caps.depth, cap_bonds, restored ? " intact now" : "",
                 cfg.model.caps.strength_factor);
   std::printf("run: dt %.3g s (safety %.2g, mass scaling %.3g), strain rate %.3g /s (reversal ramp %.3g), damping %.2g, "
               "%d thread(s), %zu protocol segments\n",

@@ -55,4 +55,20 @@ inline bdem::Packing<double> small_concrete_packing(double diameter, double heig
   return bdem::generate_packing(ps);
 }
 
+// Concrete parameters for the small packing above: exponential softening
+// with scales that give a gradual post-peak branch at this size, gamma 0.5.
+inline bdem::ConcreteParameters small_sample_concrete() {
+  bdem::ConcreteParameters p;
+  for (auto* b : {&p.mortar, &p.itz}) {
+    b->softening = bdem::SofteningShape::exponential;
+    b->tension_softening = 2e-3;
+    b->shear_softening = 2e-3;
+    b->compression_softening = 1e-3;
+    b->mu_b = 0.8;
+    b->mu_r = 0.5;
+  }
+  p.bonding.gamma = 0.5;
+  return p;
+}
+
 }  // namespace fixtures

@@ -16,17 +16,8 @@ int main() {
   const auto packing = fixtures::small_concrete_packing(0.02, 0.04, 4e-3, 6e-3, 0.55);
   std::printf("sample: %zu particles\n", packing.size());
 
-  ConcreteParameters start;
-  for (auto* b : {&start.mortar, &start.itz}) {
-    b->softening = SofteningShape::exponential;
-    b->tension_softening = 2e-3;
-    b->shear_softening = 2e-3;
-    b->compression_softening = 1e-3;
-    b->mu_b = 0.8;
-    b->mu_r = 0.5;
-    b->sigma_c = 60e6;
-  }
-  start.bonding.gamma = 0.5;
+  ConcreteParameters start = fixtures::small_sample_concrete();
+  for (auto* b : {&start.mortar, &start.itz}) b->sigma_c = 60e6;
   CompressionTestSettings ts;
   ts.strain_rate = 2.0;
   ts.output_every = 50;

@@ -16,18 +16,9 @@ using namespace bdem;
 namespace {
 
 ConcreteParameters small_sample_model() {
-  ConcreteParameters p;
-  for (auto* b : {&p.mortar, &p.itz}) {
-    b->softening = SofteningShape::exponential;
-    b->tension_softening = 2e-3;
-    b->shear_softening = 2e-3;
-    b->compression_softening = 1e-3;
-    b->mu_b = 0.8;
-    b->mu_r = 0.5;
-  }
+  ConcreteParameters p = fixtures::small_sample_concrete();
   p.itz.sigma_t *= 0.7;
   p.itz.cohesion *= 0.7;
-  p.bonding.gamma = 0.5;
   return p;
 }
 
