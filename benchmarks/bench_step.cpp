@@ -61,6 +61,7 @@ struct Options {
   double gamma = 0.5;   // bonding range of Eq. 1 (examples/configs/cyclic_default.json)
   std::string cache = ".";
   std::uint64_t seed = 1;
+  unsigned vector_width = 0;  // 0: the widest this machine runs
 };
 
 Options parse(int argc, char** argv) {
@@ -84,6 +85,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--gamma") o.gamma = std::stod(value());
     else if (a == "--packing-cache") o.cache = value();
     else if (a == "--seed") o.seed = std::stoull(value());
+    else if (a == "--vector-width") o.vector_width = unsigned(std::stoul(value()));
     else throw bdem::Error("unknown option '" + a + "'");
   }
   return o;
@@ -152,7 +154,13 @@ int main(int argc, char** argv) try {
 #if defined(BDEM_SIMULATION_HAS_REORDER)
   if (o.scheme == "direct") ss.force_scheme = bdem::ForceScheme::direct;
   else if (o.scheme == "gather") ss.force_scheme = bdem::ForceScheme::gather;
-  else if (o.scheme != "automatic") throw bdem::Error("--scheme: automatic, direct or gather");
+#if defined(BDEM_SIMULATION_HAS_VECTOR_WIDTH)
+  else if (o.scheme == "owned") ss.force_scheme = bdem::ForceScheme::owned;
+#endif
+  else if (o.scheme != "automatic") throw bdem::Error("--scheme: automatic, direct, gather or owned");
+#endif
+#if defined(BDEM_SIMULATION_HAS_VECTOR_WIDTH)
+  ss.vector_width = o.vector_width;
 #endif
   bdem::ConcreteSimulation sim(bdem::concrete_particles(packing, model),
                                bdem::make_concrete_table(model), ss);
@@ -203,8 +211,17 @@ int main(int argc, char** argv) try {
               "strain after the run %.3e, broken bonds %zu\n",
               np, nb, sim.contacts().size(), sim.active_contacts(), dt, rig.strain(),
               sim.bonds().broken.size());
-  std::printf("# threads %d, scheme %s, flags: %s, warm-up %ld steps in %.3g s\n", threads,
-              o.scheme.c_str(), BDEM_CXX_FLAGS, o.warmup, warm);
+  unsigned lanes = 1;
+  std::string scheme = o.scheme;
+#if defined(BDEM_SIMULATION_HAS_VECTOR_WIDTH)
+  lanes = sim.vector_width();
+  if (o.scheme == "automatic" && threads > 1)
+    scheme += sim.team_scheme_chosen() == bdem::ForceScheme::owned    ? " (chose owned)"
+              : sim.team_scheme_chosen() == bdem::ForceScheme::gather ? " (chose gather)"
+                                                                      : " (trial running)";
+#endif
+  std::printf("# threads %d, scheme %s, bond kernel lanes %u, flags: %s, warm-up %ld steps in %.3g s\n",
+              threads, scheme.c_str(), lanes, BDEM_CXX_FLAGS, o.warmup, warm);
   std::printf("# repeats (us/step):");
   for (double v : per_step) std::printf(" %.1f", v * 1e6);
   std::printf("\n");

@@ -1,9 +1,12 @@
 // The engine's parallel loops (docs/PERFORMANCE.md):
 //  * a bonded concrete cylinder crushed fast (bonds break, contacts form)
 //    gives bit-identical particle states, energies, crack records and
-//    contacts on 1 thread (scatter), 1 thread (two-pass gather) and
-//    2 threads (gather on a team), and the same again on a second 2-thread
-//    run;
+//    contacts on 1 thread (scatter), 1 thread (two-pass gather), 2 threads
+//    (the owned pass: each thread scatters into its own particles, bonds
+//    across owners handed over), the same again on a second 2-thread run,
+//    and 2 threads with the automatic choice (its trial alternates the
+//    two-pass gather and the owned pass over the first steps);
+//  * the bond kernel's vector widths give the bits of the scalar kernel;
 //  * the platen's parallel scan gives bit-identical forces and sums;
 //  * reordering the particles along a space-filling curve changes nothing
 //    but round-off, keeps contact history, and refuses boundaries that
@@ -60,12 +63,13 @@ struct Outcome {
   std::size_t active = 0;
 };
 
-Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps) {
+Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vector_width = 0) {
   set_threads(threads);
   const ConcreteParameters model;
   SimulationSettings<double> ss;
   ss.local_damping = 0.3;
   ss.force_scheme = scheme;
+  ss.vector_width = vector_width;
   Sim sim(concrete_particles(sample(), model), make_concrete_table(model), ss);
   sim.create_bonds(model.bonding);
   RigSettings<double> rs;
@@ -116,8 +120,9 @@ void thread_count_independence() {
   const std::uint64_t steps = 2500;
   const Outcome direct = crush(1, ForceScheme::direct, steps);
   const Outcome gather1 = crush(1, ForceScheme::gather, steps);
-  const Outcome team = crush(2, ForceScheme::automatic, steps);
-  const Outcome again = crush(2, ForceScheme::automatic, steps);
+  const Outcome team = crush(2, ForceScheme::owned, steps);
+  const Outcome again = crush(2, ForceScheme::owned, steps);
+  const Outcome chosen = crush(2, ForceScheme::automatic, steps);  // tries both, then keeps one
   std::printf("crushed sample: %zu particles, %zu bonds broken, %zu contacts touching, stress %.6g Pa\n",
               direct.particles.size(), direct.broken.size(), direct.active, direct.stress);
   CHECK(direct.broken.size() > 50);  // the breakage path ran
@@ -125,6 +130,30 @@ void thread_count_independence() {
   CHECK(same(direct, gather1));
   CHECK(same(direct, team));
   CHECK(same(team, again));
+  CHECK(same(direct, chosen));
+}
+
+// The bond kernel's vector widths (core/bond_batch.hpp) give the same bits
+// as the scalar code, through breakage and contacts; widths this machine
+// does not run are refused.
+void vector_width_independence() {
+  const std::uint64_t steps = 2500;
+  const Outcome scalar = crush(1, ForceScheme::direct, steps, 1);
+  CHECK(scalar.broken.size() > 50);
+  int compared = 0;
+  for (unsigned w : {2u, 4u, 8u}) {
+    if (!vector_width_supported(w)) {
+      std::printf("vector width %u: not run by this machine\n", w);
+      CHECK_THROWS_WITH(crush(1, ForceScheme::direct, 1, w), "vector_width", "not run by this machine");
+      continue;
+    }
+    const bool ok = same(scalar, crush(1, ForceScheme::direct, steps, w));
+    std::printf("vector width %u: %s the scalar kernel\n", w, ok ? "bit-identical to" : "DIFFERS from");
+    CHECK(ok);
+    ++compared;
+  }
+  CHECK(compared >= 1);  // SSE2 at least, on x86-64
+  CHECK_THROWS_WITH(crush(1, ForceScheme::direct, 1, 3), "vector_width", "must be 0 (widest), 1, 2, 4 or 8");
 }
 
 // The platen on a large random set: its blocks run on a team.
@@ -275,6 +304,7 @@ void renumber_turns_direction_dependent_state() {
 
 int main() {
   thread_count_independence();
+  vector_width_independence();
   platen_scan();
   reorder_invariance();
   renumber_turns_direction_dependent_state();

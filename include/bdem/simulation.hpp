@@ -35,6 +35,7 @@
 //    Morton) curve and renumbers bonds and contacts to match; with
 //    settings.reorder_distance > 0 it runs again at a rebuild once some
 //    particle has moved that far since the last reorder.
+#include <bdem/core/bond_batch.hpp>
 #include <bdem/core/bonds.hpp>
 #include <bdem/core/contacts.hpp>
 #include <bdem/core/error.hpp>
@@ -67,6 +68,7 @@
 // (benchmarks comparing against a baseline).
 #define BDEM_SIMULATION_HAS_REORDER 1
 #define BDEM_SIMULATION_HAS_PHASE_TIMES 1
+#define BDEM_SIMULATION_HAS_VECTOR_WIDTH 1
 
 #if defined(__GNUC__)
 #define BDEM_FLATTEN [[gnu::flatten]]
@@ -94,9 +96,11 @@ concept SimulationModel =
 
 // How bond and contact forces reach the particles.
 enum class ForceScheme : std::uint8_t {
-  automatic = 0,  // direct on one thread, gather on a team
+  automatic = 0,  // direct on one thread; on a team gather or owned, whichever runs faster
   direct = 1,     // always one thread, scatter into the particle arrays
   gather = 2,     // two-pass (per-interaction arrays, per-particle sums), any thread count
+  owned = 3,      // each thread scatters into the particles it owns; bonds across owners
+                  // are evaluated first and handed over (a team; one thread: direct)
 };
 
 template <class S>
@@ -127,6 +131,10 @@ struct SimulationSettings {
   // (at most every time_step_interval steps) as well as at rebuilds.
   bool adaptive_time_step = false;
   std::uint64_t time_step_interval = 100;
+  // Doubles per vector lane set in the bond kernel (core/bond_batch.hpp):
+  // 0 the widest this machine runs, 1 scalar, 2 SSE2, 4 AVX, 8 AVX-512F.
+  // Results do not depend on it (bit for bit).
+  unsigned vector_width = 0;
 
   void validate() const {
     require(std::isfinite(local_damping) && local_damping >= S(0) && local_damping < S(1),
@@ -141,9 +149,13 @@ struct SimulationSettings {
             int(curve), "must be morton (0) or hilbert (1)");
     require_non_negative(time_step_target, "time_step_target");
     require(time_step_interval > 0, "time_step_interval", time_step_interval, "must be >= 1");
+    require(vector_width == 0 || vector_width == 1 || vector_width == 2 || vector_width == 4 ||
+                vector_width == 8,
+            "vector_width", vector_width, "must be 0 (widest), 1, 2, 4 or 8");
     require(force_scheme == ForceScheme::automatic || force_scheme == ForceScheme::direct ||
-                force_scheme == ForceScheme::gather,
-            "force_scheme", int(force_scheme), "must be automatic (0), direct (1) or gather (2)");
+                force_scheme == ForceScheme::gather || force_scheme == ForceScheme::owned,
+            "force_scheme", int(force_scheme),
+            "must be automatic (0), direct (1), gather (2) or owned (3)");
   }
 };
 
@@ -207,6 +219,13 @@ public:
     std::function<void(Simulation&, const std::vector<Index>&)> reorder = {};
   };
 
+  // The team scheme settings.force_scheme = automatic chose (gather or
+  // owned; automatic until the trial of the first team steps has ended).
+  ForceScheme team_scheme_chosen() const { return team_choice_; }
+
+  // Lanes of the bond kernel in use (settings.vector_width resolved).
+  unsigned vector_width() const { return batch_kernels_.width; }
+
   // Below this many bonds + contacts per thread the forces run on one thread.
   static constexpr std::size_t parallel_min_interactions = 2048;
 
@@ -222,6 +241,11 @@ public:
       }
     bond_params_ = table_.bond_columns();
     contact_params_ = table_.contact_columns();
+    if constexpr (std::is_same_v<S, double>)
+      batch_kernels_ = bond_batch_kernels(settings_.vector_width);
+    else
+      require(settings_.vector_width <= 1, "vector_width", settings_.vector_width,
+              "the vector bond kernel is for double precision; use 0 or 1");
     if (settings_.verlet_skin == S(0) && !particles_.empty())
       settings_.verlet_skin =
           S(0.1) * *std::min_element(particles_.radius.begin(), particles_.radius.end());
@@ -238,7 +262,7 @@ public:
       require(bonds_.length0[b] > S(0), detail::concat("bond ", b, " length"), bonds_.length0[b],
               "particles at the same position cannot be bonded");
     candidates_valid_ = false;
-    bond_incidence_valid_ = false;
+    bond_incidence_valid_ = team_routes_valid_ = false;
     return n;
   }
 
@@ -327,7 +351,7 @@ public:
     const IntegratorSettings<S> integ{settings_.local_damping, settings_.gravity};
     StepReport<S> report;
     if (threads > 1 || settings_.force_scheme == ForceScheme::gather) {
-      report = team_step(threads, integ, clock);
+      report = team_step(threads, team_scheme(threads), integ, clock);
     } else {
       direct_forces(clock);
       for (auto& boundary : boundaries_) boundary.apply(*this);
@@ -395,7 +419,7 @@ public:
   const ParticleStore<S>& particles() const { return particles_; }
   Bonds& bonds() {
     update_bond_energy();
-    bond_incidence_valid_ = false;  // the caller may add or reorder bonds
+    bond_incidence_valid_ = team_routes_valid_ = false;  // the caller may add or reorder bonds
     return bonds_;
   }
   const Bonds& bonds() const { return bonds_; }
@@ -545,7 +569,7 @@ public:
       for (std::size_t c = 0; ok && c < nc; ++c) ok = C.i[c] < n && C.j[c] < n;
       if (!ok) ar.fail("corrupt: the stored columns of particles, bonds and contacts disagree");
       B.set_created(std::size_t(created));
-      bond_incidence_valid_ = false;
+      bond_incidence_valid_ = team_routes_valid_ = false;
       contact_lists_valid_ = false;
       contact_incidence_valid_ = false;
       min_radius_ = S(0);
@@ -717,7 +741,7 @@ private:
       bonds_.renumber(order);
       bonds_.sort_by_particles();
       contacts_.renumber(order);
-      bond_incidence_valid_ = false;
+      bond_incidence_valid_ = team_routes_valid_ = false;
       contact_lists_valid_ = false;
       for (auto& boundary : boundaries_) boundary.reorder(*this, order);
     }
@@ -786,12 +810,28 @@ private:
 
   // --- bonds -------------------------------------------------------------------
 
-  // One block of bonds. Direct: adds forces and torques to the particles;
-  // else writes them to the per-bond arrays. The arithmetic is the same
-  // either way (and the same as in the first engine).
-  template <bool Direct>
+  // How a bond pass delivers forces (docs/PERFORMANCE.md, section 2):
+  //  direct: adds every bond's force and torques to its particles (one thread);
+  //  arrays: writes them, the power F_j . v_rel and the breakage record to
+  //          the per-bond arrays (the two-pass gather; hand-over bonds);
+  //  early:  a hand-over bond of the owned pass: as arrays (its shear
+  //          displacement too), adds the sides in [own0, own1), publishes it;
+  //  owned:  adds the forces of bonds with both particles in [own0, own1);
+  //          a bond with a particle outside is evaluated by another thread
+  //          (or before): awaits it, adds its owned side from the arrays,
+  //          its power and breakage in bond order.
+  enum class BondPass : std::uint8_t { direct, arrays, early, owned };
+  struct Ownership {
+    Index own0 = 0, own1 = 0;
+    std::uint64_t tag = 0;  // this step's hand-over stamp
+  };
+
+  // Bonds b0 .. b1 (or list[b0 .. b1) when a list is given). The arithmetic
+  // of a bond is the same in every pass (and the same as in the first engine).
+  template <BondPass Pass>
   BDEM_FLATTEN void bond_block(std::size_t b0, std::size_t b1, S* partial,
-                               std::vector<Breakage>& broken) {
+                               std::vector<Breakage>& broken, const Index* list = nullptr,
+                               const Ownership& owner = {}) {
     auto& P = particles_;
     auto& B = bonds_;
     const Vec3<S>* const x = P.position.data();
@@ -813,36 +853,89 @@ private:
     Vec3<S>* const out_f = bond_force_.data();
     Vec3<S>* const out_ti = bond_torque_i_.data();
     Vec3<S>* const out_tj = bond_torque_j_.data();
+    S* const out_power = bond_power_.data();
+    Vec3<S>* const out_shear = bond_shear_.data();
+    std::uint8_t* const out_failed = bond_failed_.data();
+    Breakage* const out_breakage = bond_breakage_.data();
+    std::uint64_t* const stamp = bond_stamp_.data();
     const S dt = dt_;
     S work = 0;
     S* const strain_normal = strain_normal_.data();
+    auto bond_at = [list](std::size_t k) { return list ? std::size_t(list[k]) : k; };
+    auto owned = [&](Index p) { return p >= owner.own0 && p < owner.own1; };
+    // A bond of the owned pass with a particle outside the range.
+    auto handed_over = [&](std::size_t b) {
+      if constexpr (Pass == BondPass::owned) return !(owned(bi[b]) && owned(bj[b]));
+      else return false;
+    };
+    // Its owned side, power and breakage, as finish() would have added them.
+    auto hand_in = [&](std::size_t b) {
+      await(stamp[b], owner.tag);
+      shear[b] = out_shear[b];
+      const Index i = bi[b], j = bj[b];
+      if (owned(j)) {
+        force[j] += out_f[b];
+        torque[j] += out_tj[b];
+      }
+      if (owned(i)) {
+        force[i] -= out_f[b];
+        torque[i] -= out_ti[b];
+      }
+      work -= out_power[b];
+      if (out_failed[b]) [[unlikely]]
+        broken.push_back(out_breakage[b]);
+    };
     // After the law: outputs, forces to the particles (or the per-bond
     // arrays), energy sums and the crack record, bond by bond in order.
-    auto finish = [&](std::size_t b, const PairFrame<S>& f, const BondStrain<S>& e,
-                      const BondStress<S>& s, const Vec3<S>& force_j, const Vec3<S>& torque_j,
-                      const Vec3<S>& torque_i) {
+    auto finish = [&](std::size_t b, const Vec3<S>& relative_velocity, const Vec3<S>& arm_i,
+                      const BondStrain<S>& e, const BondStress<S>& s, const Vec3<S>& force_j,
+                      const Vec3<S>& torque_j, const Vec3<S>& torque_i) {
       const Index i = bi[b], j = bj[b];
       const S l0 = length0[b], area = area_of[b];
-      shear[b] = e.shear * l0;
-      if constexpr (Direct) {
+      // (A hand-over bond's shear displacement waits in the arrays for its
+      // owner's sweep, whose kinematics batches still read the old one.)
+      if constexpr (Pass == BondPass::early) out_shear[b] = e.shear * l0;
+      else shear[b] = e.shear * l0;
+      // Power into the bond: -F_j . (v_j - v_i) at the contact point.
+      const S power = force_j.dot(relative_velocity);
+      constexpr bool to_arrays = Pass == BondPass::arrays || Pass == BondPass::early;
+      if constexpr (to_arrays) {
+        out_f[b] = force_j;
+        out_tj[b] = torque_j;
+        out_ti[b] = torque_i;
+        out_power[b] = power;
+      }
+      if constexpr (Pass == BondPass::early) {
+        if (owned(j)) {
+          force[j] += force_j;
+          torque[j] += torque_j;
+        }
+        if (owned(i)) {
+          force[i] -= force_j;
+          torque[i] -= torque_i;
+        }
+      } else if constexpr (!to_arrays) {
         force[j] += force_j;
         force[i] -= force_j;
         torque[j] += torque_j;
         torque[i] -= torque_i;
-      } else {
-        out_f[b] = force_j;
-        out_tj[b] = torque_j;
-        out_ti[b] = torque_i;
       }
-      // Power into the bond: -F_j . (v_j - v_i) at the contact point.
-      work -= force_j.dot(f.relative_velocity);
+      work -= power;
       normal_force[b] = s.normal * area;
       damage[b] = s.damage;
       strain_normal[b] = e.normal;
-      if (s.failure != BondFailure::none) [[unlikely]]
-        broken.push_back({b, s.failure, x[i] + f.arm_i, e.normal, e.shear.norm()});
+      const bool failed = s.failure != BondFailure::none;
+      if (failed) [[unlikely]]
+        broken.push_back({b, s.failure, x[i] + arm_i, e.normal, e.shear.norm()});
+      if constexpr (to_arrays) {
+        out_failed[b] = failed;
+        if (failed) [[unlikely]]
+          out_breakage[b] = broken.back();
+      }
+      if constexpr (Pass == BondPass::early) publish(stamp[b], owner.tag);
     };
     auto one = [&](std::size_t b) {
+      if (handed_over(b)) return hand_in(b);
       const Index i = bi[b], j = bj[b];
       const PairFrame<S> f = pair_frame(x[i], x[j], v[i], v[j], w[i], w[j], branch[b]);
       Vec3<S> u = shear[b];
@@ -851,72 +944,74 @@ private:
       BondStrain<S> e{(f.distance - l0) / l0, u / l0};
       const BondStress<S> s = BondLawType::respond(params_of[pair[b]], state[b], e);
       const Vec3<S> force_j = -area_of[b] * (s.normal * f.normal + s.shear);
-      finish(b, f, e, s, force_j, f.arm_j.cross(force_j), f.arm_i.cross(force_j));
+      finish(b, f.relative_velocity, f.arm_i, e, s, force_j, f.arm_j.cross(force_j),
+             f.arm_i.cross(force_j));
     };
-    std::size_t b = b0;
-#if defined(BDEM_HAS_PAIR_KINEMATICS_X2) && !defined(BDEM_NO_X2)
+    std::size_t k = b0;
     if constexpr (std::is_same_v<S, double>) {
-      // Two bonds at a time, one per SSE2 lane, for everything but the law:
-      // the same operations per bond, so bit-identical to one(). In batches:
-      // first the kinematics and strains of up to `batch` bonds, then their
-      // laws, forces and outputs in bond order. The kinematics of one bond is
-      // a chain of dependent square roots and divisions; a batch gives the
-      // core several independent chains to overlap, which the interleaved
-      // law code between two bonds does not (same results, reordered work).
-      using detail::Lanes;
-      using detail::lanes;
-      constexpr std::size_t batch = 16;
-      PairFrame<S> fb[batch];
-      BondStrain<S> eb[batch];
-      BondStress<S> st[2];
-      Vec3<S> F[2], Tj[2], Ti[2];
-      while (b + 1 < b1) {
-        const std::size_t n = std::min(batch, (b1 - b) & ~std::size_t(1));
-        for (std::size_t q = 0; q < n; q += 2) {
-          const std::size_t c = b + q;
-          const Index i0 = bi[c], j0 = bj[c], i1 = bi[c + 1], j1 = bj[c + 1];
-          Vec3<S> u0 = shear[c], u1 = shear[c + 1];
-          pair_kinematics_x2({&x[i0], &x[j0], &v[i0], &v[j0], &w[i0], &w[j0], branch[c]},
-                             {&x[i1], &x[j1], &v[i1], &v[j1], &w[i1], &w[j1], branch[c + 1]}, dt,
-                             fb[q], fb[q + 1], u0, u1);
-          const Lanes l0 = lanes(length0[c], length0[c + 1]);
-          detail::store((lanes(fb[q].distance, fb[q + 1].distance) - l0) / l0, eb[q].normal,
-                        eb[q + 1].normal);
-          for (int k = 0; k < 3; ++k)
-            detail::store(lanes(u0[k], u1[k]) / l0, eb[q].shear[k], eb[q + 1].shear[k]);
-        }
-        for (std::size_t q = 0; q < n; q += 2) {
-          const std::size_t c = b + q;
-          const PairFrame<S>* const f = &fb[q];
-          BondStrain<S>* const e = &eb[q];
-          st[0] = BondLawType::respond(params_of[pair[c]], state[c], e[0]);
-          st[1] = BondLawType::respond(params_of[pair[c + 1]], state[c + 1], e[1]);
-          // force_j = -area (sigma_n n + tau); torques arm x force_j.
-          const Lanes minus_area = lanes(-area_of[c], -area_of[c + 1]);
-          const Lanes sn = lanes(st[0].normal, st[1].normal);
-          Lanes fc[3], aj[3], ai[3];
-          for (int k = 0; k < 3; ++k) {
-            fc[k] = minus_area * (sn * lanes(f[0].normal[k], f[1].normal[k]) +
-                                  lanes(st[0].shear[k], st[1].shear[k]));
-            aj[k] = lanes(f[0].arm_j[k], f[1].arm_j[k]);
-            ai[k] = lanes(f[0].arm_i[k], f[1].arm_i[k]);
-            detail::store(fc[k], F[0][k], F[1][k]);
+      if (batch_kernels_.kinematics) {
+        // In batches of 16 bonds: the kinematics and strains in vector lanes
+        // (core/bond_batch.hpp), the laws bond by bond, the forces and
+        // torques in lanes, then outputs and forces to the particles in bond
+        // order. The same operations per bond as one(): bit-identical.
+        const BondBatchInput in{bi, bj, x, v, w, branch, length0, shear, dt, list};
+        BondBatch t;
+        BondStress<S> st[BondBatch::size];
+        auto column = [&](const double (&a)[3][BondBatch::size], std::size_t q) {
+          return Vec3<S>(a[0][q], a[1][q], a[2][q]);
+        };
+        while (k < b1) {
+          const std::size_t n = std::min(BondBatch::size, b1 - k);
+          batch_kernels_.kinematics(in, k, n, t);
+          for (std::size_t q = 0; q < n; ++q) {
+            const std::size_t c = bond_at(k + q);
+            if (handed_over(c)) continue;  // (its lanes are not used)
+            BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
+            st[q] = BondLawType::respond(params_of[pair[c]], state[c], e);
+            t.stress_normal[q] = st[q].normal;
+            t.minus_area[q] = -area_of[c];
+            for (int d = 0; d < 3; ++d) {
+              t.strain_shear[d][q] = e.shear[d];
+              t.stress_shear[d][q] = st[q].shear[d];
+            }
           }
-          for (int k = 0; k < 3; ++k) {
-            const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-            detail::store(aj[k1] * fc[k2] - aj[k2] * fc[k1], Tj[0][k], Tj[1][k]);
-            detail::store(ai[k1] * fc[k2] - ai[k2] * fc[k1], Ti[0][k], Ti[1][k]);
+          batch_kernels_.forces(t, n);
+          for (std::size_t q = 0; q < n; ++q) {
+            const std::size_t c = bond_at(k + q);
+            if (handed_over(c)) {
+              hand_in(c);
+              continue;
+            }
+            const BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
+            finish(c, column(t.relative_velocity, q), column(t.arm_i, q), e, st[q],
+                   column(t.force, q), column(t.torque_j, q), column(t.torque_i, q));
           }
-          finish(c, f[0], e[0], st[0], F[0], Tj[0], Ti[0]);
-          finish(c + 1, f[1], e[1], st[1], F[1], Tj[1], Ti[1]);
+          k += n;
         }
-        b += n;
       }
     }
-#endif
-    for (; b < b1; ++b) one(b);
+    for (; k < b1; ++k) one(bond_at(k));
     partial[0] = S(0);
     partial[1] = work;
+  }
+
+  // Adds the sides in [own0, own1) of bonds another thread evaluates.
+  void hand_in_bonds(const Index* list, std::size_t count, const Ownership& owner) {
+    Vec3<S>* const force = particles_.force.data();
+    Vec3<S>* const torque = particles_.torque.data();
+    for (std::size_t k = 0; k < count; ++k) {
+      const Index b = list[k];
+      await(bond_stamp_[b], owner.tag);
+      const Index i = bonds_.i[b], j = bonds_.j[b];
+      if (j >= owner.own0 && j < owner.own1) {
+        force[j] += bond_force_[b];
+        torque[j] += bond_torque_j_[b];
+      }
+      if (i >= owner.own0 && i < owner.own1) {
+        force[i] -= bond_force_[b];
+        torque[i] -= bond_torque_i_[b];
+      }
+    }
   }
 
   // Records the broken bonds (bond order), frees their contact candidates.
@@ -945,7 +1040,7 @@ private:
       if (!remove_[b]) strain_normal_[kept++] = strain_normal_[b];
     strain_normal_.resize(kept);
     bonds_.compact(remove_);
-    bond_incidence_valid_ = false;
+    bond_incidence_valid_ = team_routes_valid_ = false;
     breakages_.clear();
   }
 
@@ -1075,7 +1170,7 @@ private:
     strain_normal_.resize(nb);
     breakages_.clear();
     for (std::size_t k = 0; k < bond_blocks; ++k)
-      bond_block<true>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
+      bond_block<BondPass::direct>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
                        &bond_partial_[2 * k], breakages_);
     sum_bond_partials(bond_blocks);
     if (!breakages_.empty()) {
@@ -1092,11 +1187,15 @@ private:
 
   // --- a team: bond-centric pass, then particle-centric gather ---------------------
 
+  // Each particle's forces from the per-interaction arrays, in interaction
+  // order: bonds then contacts (Bonds = false: the contacts only, added to
+  // the bond forces the owned pass left in the particle arrays).
+  template <bool Bonds>
   BDEM_FLATTEN void gather_block(std::size_t p0, std::size_t p1) {
     Vec3<S>* const force = particles_.force.data();
     Vec3<S>* const torque = particles_.torque.data();
-    const Index* const bo = bond_offsets_.data();
-    const Index* const be = bond_entries_.data();
+    [[maybe_unused]] const Index* const bo = bond_offsets_.data();
+    [[maybe_unused]] const Index* const be = bond_entries_.data();
     const Vec3<S>* const bf = bond_force_.data();
     const Vec3<S>* const bti = bond_torque_i_.data();
     const Vec3<S>* const btj = bond_torque_j_.data();
@@ -1108,16 +1207,22 @@ private:
     const std::uint8_t* const touching = contacts_.touching.data();
     for (std::size_t p = p0; p < p1; ++p) {
       Vec3<S> f = Vec3<S>::Zero(), t = Vec3<S>::Zero();
-      for (Index k = bo[p]; k < bo[p + 1]; ++k) {
-        const Index e = be[k], b = e >> 1;
-        if (e & 1) {
-          f += bf[b];
-          t += btj[b];
-        } else {
-          f -= bf[b];
-          t -= bti[b];
-        }
+      if constexpr (!Bonds) {
+        if (co[p] == co[p + 1]) continue;
+        f = force[p];
+        t = torque[p];
       }
+      if constexpr (Bonds)
+        for (Index k = bo[p]; k < bo[p + 1]; ++k) {
+          const Index e = be[k], b = e >> 1;
+          if (e & 1) {
+            f += bf[b];
+            t += btj[b];
+          } else {
+            f -= bf[b];
+            t -= bti[b];
+          }
+        }
       for (Index k = co[p]; k < co[p + 1]; ++k) {
         const Index e = ce[k], c = e >> 1;
         if (!touching[c]) continue;
@@ -1181,6 +1286,79 @@ private:
     }
   }
 
+  // The owned pass (ForceScheme::owned): thread t owns the particles of its
+  // run of particle blocks and adds every force on them in bond order, so
+  // each particle sees the additions of the one-thread scatter in the same
+  // order, without per-bond arrays for most bonds and without a barrier
+  // between the bonds and their hand-over. A bond of t's blocks with a
+  // particle t does not own is a hand-over bond:
+  //  * its other owner is one later thread u (the usual case: the bonds
+  //    across the boundary of two runs): u evaluates it first, in bond
+  //    order, adding u's side at once (all of u's earlier contributions
+  //    come from earlier blocks, so the order holds) and publishing the
+  //    rest; t takes its side, power and breakage when its sweep reaches it;
+  //  * otherwise t evaluates it before its sweep (`handover`) and its other
+  //    owners take their sides from `early` (bonds of earlier threads'
+  //    blocks, before their own sweep) or `after` (later blocks, after it).
+  // A thread never waits before it has evaluated its own share of
+  // hand-over bonds, so no cycle of waits can form.
+  struct TeamRoutes {
+    std::size_t particles[2] = {0, 0};
+    std::size_t bonds[2] = {0, 0};  // t's bond rows
+    std::vector<Index> handover, early, after;
+    std::vector<std::uint8_t> early_evaluate;  // early[k]: evaluate here (1) or take (0)
+  };
+  void route_bonds(std::size_t threads) {
+    const std::size_t n = particles_.size(), nb = bonds_.size();
+    bool valid = team_routes_valid_ && team_routes_.size() == threads;
+    for (std::size_t t = 0; valid && t < threads; ++t) {
+      const TeamShare& share = team_share_[t];
+      valid = team_routes_[t].particles[0] == std::min(n, share.particle_blocks[0] * reduction_block) &&
+              team_routes_[t].bonds[0] == std::min(nb, share.bond_blocks[0] * reduction_block) &&
+              team_routes_[t].bonds[1] == std::min(nb, share.bond_blocks[1] * reduction_block);
+    }
+    if (valid) return;
+    team_routes_.assign(threads, TeamRoutes{});
+    for (std::size_t t = 0; t < threads; ++t) {
+      TeamRoutes& r = team_routes_[t];
+      const TeamShare& share = team_share_[t];
+      r.particles[0] = std::min(n, share.particle_blocks[0] * reduction_block);
+      r.particles[1] = std::min(n, share.particle_blocks[1] * reduction_block);
+      r.bonds[0] = std::min(nb, share.bond_blocks[0] * reduction_block);
+      r.bonds[1] = std::min(nb, share.bond_blocks[1] * reduction_block);
+    }
+    auto owner_of = [&](Index p) {
+      std::size_t t = 0;
+      while (t + 1 < threads && p >= team_routes_[t].particles[1]) ++t;
+      return t;
+    };
+    for (std::size_t t = 0; t < threads; ++t)
+      for (std::size_t b = team_routes_[t].bonds[0]; b < team_routes_[t].bonds[1]; ++b) {
+        const std::size_t oi = owner_of(bonds_.i[b]), oj = owner_of(bonds_.j[b]);
+        if (oi == t && oj == t) continue;
+        const std::size_t u = oi == t ? oj : oi;  // a foreign owner
+        const bool one_later = u > t && (oi == t || oj == t || oi == oj);
+        if (one_later) {
+          team_routes_[u].early.push_back(Index(b));
+          team_routes_[u].early_evaluate.push_back(1);
+          continue;
+        }
+        team_routes_[t].handover.push_back(Index(b));
+        auto route_to = [&](std::size_t o) {
+          TeamRoutes& r = team_routes_[o];
+          if (b < r.bonds[0]) {
+            r.early.push_back(Index(b));
+            r.early_evaluate.push_back(0);
+          } else {
+            r.after.push_back(Index(b));
+          }
+        };
+        if (oi != t) route_to(oi);
+        if (oj != t && oj != oi) route_to(oj);
+      }
+    team_routes_valid_ = true;
+  }
+
   static constexpr bool integrator_has_blocks = requires(
       ParticleStore<S>& p, S dt, const IntegratorSettings<S>& set, std::size_t k, S* partial) {
     IntegratorType::advance_block(p, dt, set, k, k, partial);
@@ -1194,9 +1372,41 @@ private:
   // they free, then every particle gathers its forces, one thread runs the
   // boundaries, and the team integrates. Two barriers in a step without
   // breakage, besides the region's own fork and join.
-  StepReport<S> team_step(int threads, const IntegratorSettings<S>& integ, Clock& clock) {
+  // The scheme of a team step. automatic: both run (bit-identical results)
+  // in alternating rounds over the first team steps, and the one with the
+  // shorter median round is kept: which is faster depends on the sample
+  // and the machine (docs/PERFORMANCE.md, section 2).
+  static constexpr std::uint32_t scheme_trial_round = 16, scheme_trial_rounds = 6;
+  ForceScheme team_scheme(int threads) {
+    if (settings_.force_scheme != ForceScheme::automatic || threads <= 1)
+      return settings_.force_scheme == ForceScheme::owned ? ForceScheme::owned : ForceScheme::gather;
+    if (team_choice_ != ForceScheme::automatic) return team_choice_;
+    const auto now = std::chrono::steady_clock::now();
+    const std::uint32_t k = scheme_trial_step_++;
+    if (k > 0 && k % scheme_trial_round == 0) {
+      const std::uint32_t round = k / scheme_trial_round - 1;
+      scheme_trial_seconds_[round % 2].push_back(
+          std::chrono::duration<double>(now - scheme_round_start_).count());
+      if (round + 1 == scheme_trial_rounds) {
+        auto median = [](std::vector<double> v) {
+          std::sort(v.begin(), v.end());
+          return v[v.size() / 2];
+        };
+        team_choice_ = median(scheme_trial_seconds_[1]) < median(scheme_trial_seconds_[0])
+                           ? ForceScheme::owned
+                           : ForceScheme::gather;
+        return team_choice_;
+      }
+    }
+    if (k % scheme_trial_round == 0) scheme_round_start_ = now;
+    return (k / scheme_trial_round) % 2 ? ForceScheme::owned : ForceScheme::gather;
+  }
+
+  StepReport<S> team_step(int threads, ForceScheme scheme, const IntegratorSettings<S>& integ,
+                          Clock& clock) {
     const std::size_t n = particles_.size();
-    ensure_bond_incidence();
+    const bool owned_pass = threads > 1 && scheme == ForceScheme::owned;
+    if (!owned_pass) ensure_bond_incidence();
     ensure_contact_lists(true);
     const std::size_t nb = bonds_.size(), bond_blocks = block_count(nb);
     bond_partial_.resize(2 * bond_blocks);
@@ -1204,23 +1414,61 @@ private:
     bond_force_.resize(nb);
     bond_torque_i_.resize(nb);
     bond_torque_j_.resize(nb);
+    bond_power_.resize(nb);
+    bond_failed_.resize(nb);
+    bond_breakage_.resize(nb);
+    bond_stamp_.resize(nb);
+    bond_shear_.resize(nb);
     contact_force_.resize(contacts_.size());
     contact_torque_i_.resize(contacts_.size());
     contact_torque_j_.resize(contacts_.size());
     contact_energy_.resize(2 * contacts_.size());
     if (team_broken_.size() < std::size_t(threads)) team_broken_.resize(std::size_t(threads));
     for (auto& list : team_broken_) list.clear();
+    if (team_handed_.size() < std::size_t(threads)) team_handed_.resize(std::size_t(threads));
     const std::size_t particle_blocks = block_count(n);
     const std::size_t contact_blocks = block_count(active_.size());
     integrator_partial_.resize(4 * particle_blocks);
     breakages_.clear();
     if (threads > 1) share_blocks(threads, particle_blocks, contact_blocks);
+    if (owned_pass) route_bonds(std::size_t(threads));
     const bool timed = clock.on();
     std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{};
     [[maybe_unused]] int broke = 0;  // set inside the OpenMP region only
     auto bonds = [&](std::size_t k, std::vector<Breakage>& broken) {
-      bond_block<false>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
-                        &bond_partial_[2 * k], broken);
+      bond_block<BondPass::arrays>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
+                                   &bond_partial_[2 * k], broken);
+    };
+    // The owned pass of thread t (see TeamRoutes).
+    auto owned_bonds_and_contacts = [&](std::size_t t, std::vector<Breakage>& broken) {
+      const TeamRoutes& r = team_routes_[t];
+      const TeamShare& mine = team_share_[t];
+      const Ownership own{Index(r.particles[0]), Index(r.particles[1]), step_ + 1};
+      for (std::size_t p = r.particles[0]; p < r.particles[1]; ++p) {
+        particles_.force[p].setZero();
+        particles_.torque[p].setZero();
+      }
+      std::vector<Breakage>& scratch = team_handed_[t];  // (the sweeps record them in order)
+      scratch.clear();
+      S unused[2];
+      const Ownership nobody{0, 0, own.tag};  // (the owners add their sides)
+      bond_block<BondPass::early>(0, r.handover.size(), unused, scratch, r.handover.data(), nobody);
+      for (std::size_t k = 0; k < r.early.size();) {
+        std::size_t e = k;
+        while (e < r.early.size() && r.early_evaluate[e] == r.early_evaluate[k]) ++e;
+        if (r.early_evaluate[k])
+          bond_block<BondPass::early>(k, e, unused, scratch, r.early.data(), own);
+        else
+          hand_in_bonds(r.early.data() + k, e - k, own);
+        k = e;
+      }
+      for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k)
+        contact_block<false>(active_.data(), k * reduction_block,
+                             std::min(active_.size(), (k + 1) * reduction_block));
+      for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k)
+        bond_block<BondPass::owned>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
+                                    &bond_partial_[2 * k], broken, nullptr, own);
+      hand_in_bonds(r.after.data(), r.after.size(), own);
     };
     auto contacts = [&](std::size_t k) {
       contact_block<false>(active_.data(), k * reduction_block,
@@ -1239,7 +1487,10 @@ private:
       contact_block<false>(freed_.data(), 0, freed_.size());
     };
     auto gather = [&](std::size_t k) {
-      gather_block(k * reduction_block, std::min(n, (k + 1) * reduction_block));
+      if (owned_pass)
+        gather_block<false>(k * reduction_block, std::min(n, (k + 1) * reduction_block));
+      else
+        gather_block<true>(k * reduction_block, std::min(n, (k + 1) * reduction_block));
     };
     auto boundaries = [&] {
       if (timed) t_forces = std::chrono::steady_clock::now();
@@ -1274,18 +1525,30 @@ private:
         const std::size_t t = std::size_t(omp_get_thread_num());
         auto& broken = team_broken_[t];
         const TeamShare& mine = team_share_[t];
-        for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k) bonds(k, broken);
-        if (!broken.empty()) {
+        if (owned_pass) {
+          owned_bonds_and_contacts(t, broken);
+          if (!broken.empty()) {
 #pragma omp atomic write
-          broke = 1;
-        }
-        if (timed) {
+            broke = 1;
+          }
+        } else {
+          for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k) bonds(k, broken);
+          if (!broken.empty()) {
+#pragma omp atomic write
+            broke = 1;
+          }
+          if (timed) {
 #pragma omp barrier
+#pragma omp master
+            t_bonds = std::chrono::steady_clock::now();
+          }
+          for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k) contacts(k);
+        }
+#pragma omp barrier
+        if (timed && owned_pass) {
 #pragma omp master
           t_bonds = std::chrono::steady_clock::now();
         }
-        for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k) contacts(k);
-#pragma omp barrier
         int any;
 #pragma omp atomic read
         any = broke;
@@ -1326,6 +1589,7 @@ private:
   Table table_;
   SimulationSettings<S> settings_;
   std::vector<typename BondLawType::Params> bond_params_;
+  BondBatchKernels batch_kernels_;
   std::vector<typename ContactLawType::Params> contact_params_;
   Bonds bonds_;
   Contacts contacts_;
@@ -1339,16 +1603,28 @@ private:
   std::vector<Breakage> breakages_;
   std::vector<std::vector<Breakage>> team_broken_;
   std::vector<TeamShare> team_share_;
+  std::vector<TeamRoutes> team_routes_;
+  ForceScheme team_choice_ = ForceScheme::automatic;  // automatic: not chosen yet
+  std::uint32_t scheme_trial_step_ = 0;
+  std::vector<double> scheme_trial_seconds_[2];
+  std::chrono::steady_clock::time_point scheme_round_start_{};
+  std::vector<std::vector<Breakage>> team_handed_;
   std::vector<S> bond_partial_, contact_energy_, integrator_partial_, strain_normal_;
   mutable bool bond_energy_stale_ = false;
   std::vector<Index> previous_active_, freed_;
   // Gather path: per-interaction results and incidence lists.
   Vec3Column<S> bond_force_, bond_torque_i_, bond_torque_j_;
+  std::vector<S> bond_power_;
+  Vec3Column<S> bond_shear_;
+  std::vector<std::uint8_t> bond_failed_;
+  std::vector<Breakage> bond_breakage_;
+  std::vector<std::uint64_t> bond_stamp_;  // hand-over stamps (core/parallel.hpp)
   Vec3Column<S> contact_force_, contact_torque_i_, contact_torque_j_;
   std::vector<Index> bond_offsets_, bond_entries_, contact_offsets_, contact_entries_;
   std::vector<Index> active_, fill_;
   std::vector<PairIndex> contact_pair_;
   bool bond_incidence_valid_ = false, contact_lists_valid_ = false, contact_incidence_valid_ = false;
+  bool team_routes_valid_ = false;
   std::vector<Boundary> boundaries_;
   std::vector<std::pair<std::uint64_t, std::function<void(const Simulation&)>>> observers_;
   mutable EnergyLedger<S> energy_;

@@ -7,14 +7,11 @@
 // the mean spin about the normal (twist), then incremented by v_t dt, as in
 // PFC and YADE (Smilauer et al., Yade documentation, "ScGeom"). A rigid-body motion therefore leaves |u_s| unchanged and
 // adds nothing to it.
+#include <bdem/core/lanes.hpp>
 #include <bdem/core/vector.hpp>
 
 #include <cmath>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#define BDEM_HAS_PAIR_KINEMATICS_X2 1
-#endif
 
 namespace bdem {
 
@@ -94,13 +91,12 @@ inline void advance_shear_displacement(Vec3<S>& u_s, const PairFrame<S>& f, cons
 }
 
 
-#if defined(BDEM_HAS_PAIR_KINEMATICS_X2)
-// Two pairs at once, one per SSE2 lane: pair_frame() and
-// advance_shear_displacement() for pair a (lane 0) and pair b (lane 1),
-// with the same IEEE operations in the same order per lane, and the
-// branches of the scalar code as exact selects, so each result is
-// bit-identical to the scalar calls. Halves the instruction count and the
-// divisions/square roots of the kinematics.
+#if defined(BDEM_HAS_LANES)
+// W = L::width pairs at once, one per lane (core/lanes.hpp): pair_frame()
+// and advance_shear_displacement() for pair l in lane l, with the same IEEE
+// operations in the same order per lane and the branches of the scalar code
+// as exact selects, so each result is bit-identical to the scalar calls.
+// Cuts the instruction count and the divisions / square roots by W.
 struct PairInput {
   const Vec3<double>* xi;
   const Vec3<double>* xj;
@@ -111,89 +107,77 @@ struct PairInput {
   double fraction_i;
 };
 
-namespace detail {
-struct Lanes {
-  __m128d v;
+// The Lanes templates are only ever inlined into the kernels of their own
+// target (BDEM_LANES_KERNEL), so the ABI GCC warns about is never used.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+template <class L>
+struct PairFrameLanes {
+  L normal[3];
+  L distance;
+  L arm_i[3];
+  L arm_j[3];
+  L relative_velocity[3];
 };
-inline Lanes operator+(Lanes a, Lanes b) { return {_mm_add_pd(a.v, b.v)}; }
-inline Lanes operator-(Lanes a, Lanes b) { return {_mm_sub_pd(a.v, b.v)}; }
-inline Lanes operator*(Lanes a, Lanes b) { return {_mm_mul_pd(a.v, b.v)}; }
-inline Lanes operator/(Lanes a, Lanes b) { return {_mm_div_pd(a.v, b.v)}; }
-inline Lanes lanes(double a, double b) { return {_mm_set_pd(b, a)}; }
-inline Lanes broadcast(double a) { return {_mm_set1_pd(a)}; }
-inline Lanes lanes_sqrt(Lanes a) { return {_mm_sqrt_pd(a.v)}; }
-// mask ? a : b, lane by lane, bit for bit.
-inline Lanes select(__m128d mask, Lanes a, Lanes b) {
-  return {_mm_or_pd(_mm_and_pd(mask, a.v), _mm_andnot_pd(mask, b.v))};
-}
-inline void store(Lanes a, double& lane0, double& lane1) {
-  _mm_storel_pd(&lane0, a.v);
-  _mm_storeh_pd(&lane1, a.v);
-}
-}  // namespace detail
 
-inline void pair_kinematics_x2(const PairInput& a, const PairInput& b, double dt,
-                               PairFrame<double>& fa, PairFrame<double>& fb, Vec3<double>& ua,
-                               Vec3<double>& ub) {
-  using detail::Lanes;
-  using detail::lanes;
-  auto load = [](const Vec3<double>* p, const Vec3<double>* q, int k) { return lanes((*p)[k], (*q)[k]); };
-  const Lanes d0 = load(a.xj, b.xj, 0) - load(a.xi, b.xi, 0);
-  const Lanes d1 = load(a.xj, b.xj, 1) - load(a.xi, b.xi, 1);
-  const Lanes d2 = load(a.xj, b.xj, 2) - load(a.xi, b.xi, 2);
-  const Lanes dist = detail::lanes_sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-  const Lanes n0 = d0 / dist, n1 = d1 / dist, n2 = d2 / dist;
-  const Lanes fi = lanes(a.fraction_i, b.fraction_i);
-  const Lanes fj = fi - detail::broadcast(1.0);
-  const Lanes ai0 = fi * d0, ai1 = fi * d1, ai2 = fi * d2;
-  const Lanes aj0 = fj * d0, aj1 = fj * d1, aj2 = fj * d2;
-  const Lanes wi0 = load(a.wi, b.wi, 0), wi1 = load(a.wi, b.wi, 1), wi2 = load(a.wi, b.wi, 2);
-  const Lanes wj0 = load(a.wj, b.wj, 0), wj1 = load(a.wj, b.wj, 1), wj2 = load(a.wj, b.wj, 2);
-  const Lanes cj0 = wj1 * aj2 - wj2 * aj1, cj1 = wj2 * aj0 - wj0 * aj2, cj2 = wj0 * aj1 - wj1 * aj0;
-  const Lanes ci0 = wi1 * ai2 - wi2 * ai1, ci1 = wi2 * ai0 - wi0 * ai2, ci2 = wi0 * ai1 - wi1 * ai0;
-  const Lanes r0 = (load(a.vj, b.vj, 0) + cj0) - (load(a.vi, b.vi, 0) + ci0);
-  const Lanes r1 = (load(a.vj, b.vj, 1) + cj1) - (load(a.vi, b.vi, 1) + ci1);
-  const Lanes r2 = (load(a.vj, b.vj, 2) + cj2) - (load(a.vi, b.vi, 2) + ci2);
+// `u` holds the shear displacements of the W pairs (component k in u[k]).
+// (Results by reference: returning 32- or 64-byte vectors from a function
+// compiled for the default target would change the ABI.)
+template <class L>
+inline void pair_kinematics_lanes(const PairInput (&in)[L::width], double dt, L (&u)[3],
+                                  PairFrameLanes<L>& f) {
+  auto load = [&](const Vec3<double>* PairInput::*field, int k) {
+    return L::make([&](int l) { return (*(in[l].*field))[k]; });
+  };
+  L d[3];
+  for (int k = 0; k < 3; ++k) d[k] = load(&PairInput::xj, k) - load(&PairInput::xi, k);
+  const L dist = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  f.distance = dist;
+  for (int k = 0; k < 3; ++k) f.normal[k] = d[k] / dist;
+  const L fi = L::make([&](int l) { return in[l].fraction_i; });
+  const L fj = fi - L::broadcast(1.0);
+  L ai[3], aj[3], wi[3], wj[3];
+  for (int k = 0; k < 3; ++k) {
+    ai[k] = fi * d[k];
+    aj[k] = fj * d[k];
+    wi[k] = load(&PairInput::wi, k);
+    wj[k] = load(&PairInput::wj, k);
+    f.arm_i[k] = ai[k];
+    f.arm_j[k] = aj[k];
+  }
+  // (v_j + w_j x arm_j) - (v_i + w_i x arm_i)
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    const L cj = wj[k1] * aj[k2] - wj[k2] * aj[k1];
+    const L ci = wi[k1] * ai[k2] - wi[k2] * ai[k1];
+    f.relative_velocity[k] = (load(&PairInput::vj, k) + cj) - (load(&PairInput::vi, k) + ci);
+  }
+  const L* const n = f.normal;
+  const L* const r = f.relative_velocity;
   // Shear displacement (advance_shear_displacement, both branches taken).
-  const Lanes u0 = lanes(ua[0], ub[0]), u1 = lanes(ua[1], ub[1]), u2 = lanes(ua[2], ub[2]);
-  const Lanes length2 = u0 * u0 + u1 * u1 + u2 * u2;
-  const Lanes un = u0 * n0 + u1 * n1 + u2 * n2;
-  Lanes t0 = u0 - un * n0, t1 = u1 - un * n1, t2 = u2 - un * n2;
-  const Lanes s0 = wi0 + wj0, s1 = wi1 + wj1, s2 = wi2 + wj2;
-  const Lanes twist = detail::broadcast(0.5) * (s0 * n0 + s1 * n1 + s2 * n2) * detail::broadcast(dt);
-  const Lanes c0 = n1 * t2 - n2 * t1, c1 = n2 * t0 - n0 * t2, c2 = n0 * t1 - n1 * t0;
-  t0 = t0 + twist * c0;
-  t1 = t1 + twist * c1;
-  t2 = t2 + twist * c2;
-  const Lanes tt = t0 * t0 + t1 * t1 + t2 * t2;
-  const __m128d rescale = _mm_cmpgt_pd(tt.v, _mm_setzero_pd());
-  const Lanes scale = detail::lanes_sqrt(length2 / tt);  // unused lanes may be inf/NaN
-  t0 = detail::select(rescale, t0 * scale, t0);
-  t1 = detail::select(rescale, t1 * scale, t1);
-  t2 = detail::select(rescale, t2 * scale, t2);
-  const __m128d rotate = _mm_cmpgt_pd(length2.v, _mm_setzero_pd());
-  const Lanes p0 = detail::select(rotate, t0, u0), p1 = detail::select(rotate, t1, u1),
-              p2 = detail::select(rotate, t2, u2);
-  const Lanes vn = r0 * n0 + r1 * n1 + r2 * n2;
-  const Lanes h = detail::broadcast(dt);
-  const Lanes q0 = p0 + (r0 - vn * n0) * h, q1 = p1 + (r1 - vn * n1) * h, q2 = p2 + (r2 - vn * n2) * h;
-  detail::store(dist, fa.distance, fb.distance);
-  detail::store(n0, fa.normal[0], fb.normal[0]);
-  detail::store(n1, fa.normal[1], fb.normal[1]);
-  detail::store(n2, fa.normal[2], fb.normal[2]);
-  detail::store(ai0, fa.arm_i[0], fb.arm_i[0]);
-  detail::store(ai1, fa.arm_i[1], fb.arm_i[1]);
-  detail::store(ai2, fa.arm_i[2], fb.arm_i[2]);
-  detail::store(aj0, fa.arm_j[0], fb.arm_j[0]);
-  detail::store(aj1, fa.arm_j[1], fb.arm_j[1]);
-  detail::store(aj2, fa.arm_j[2], fb.arm_j[2]);
-  detail::store(r0, fa.relative_velocity[0], fb.relative_velocity[0]);
-  detail::store(r1, fa.relative_velocity[1], fb.relative_velocity[1]);
-  detail::store(r2, fa.relative_velocity[2], fb.relative_velocity[2]);
-  detail::store(q0, ua[0], ub[0]);
-  detail::store(q1, ua[1], ub[1]);
-  detail::store(q2, ua[2], ub[2]);
+  const L length2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  const L un = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
+  L t[3];
+  for (int k = 0; k < 3; ++k) t[k] = u[k] - un * n[k];
+  const L s0 = wi[0] + wj[0], s1 = wi[1] + wj[1], s2 = wi[2] + wj[2];
+  const L twist = L::broadcast(0.5) * (s0 * n[0] + s1 * n[1] + s2 * n[2]) * L::broadcast(dt);
+  const L c0 = n[1] * t[2] - n[2] * t[1], c1 = n[2] * t[0] - n[0] * t[2],
+          c2 = n[0] * t[1] - n[1] * t[0];
+  t[0] = t[0] + twist * c0;
+  t[1] = t[1] + twist * c1;
+  t[2] = t[2] + twist * c2;
+  const L tt = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
+  const auto rescale = positive(tt);
+  const L scale = sqrt(length2 / tt);  // unused lanes may be inf/NaN
+  const auto rotate = positive(length2);
+  const L vn = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
+  const L h = L::broadcast(dt);
+  for (int k = 0; k < 3; ++k) {
+    const L p = select(rotate, select(rescale, t[k] * scale, t[k]), u[k]);
+    u[k] = p + (r[k] - vn * n[k]) * h;
+  }
 }
+#pragma GCC diagnostic pop
 #endif
 
 }  // namespace bdem

@@ -1,0 +1,171 @@
+#pragma once
+// The vector parts of the bond loop, for a batch of up to 16 bonds in
+// structure-of-arrays form: the kinematics and strains before the laws, the
+// force and torques after them (the laws themselves stay scalar: they
+// branch). Written once on Lanes<W> (core/lanes.hpp) and compiled for W = 2
+// (SSE2), 4 (AVX) and 8 (AVX-512F); bond_batch_kernels(width) picks them at
+// run time. Every width does the scalar code's operations per bond, so all
+// give bit-identical results (tests/test_vector_width.cpp).
+//
+// Why batches: the kinematics of one bond is a chain of dependent square
+// roots and divisions; W lanes and several groups per batch give the core
+// independent chains to overlap. On the VM of docs/PERFORMANCE.md a
+// division plus a square root costs the same time at 2, 4 and 8 lanes.
+#include <bdem/core/error.hpp>
+#include <bdem/core/lanes.hpp>
+#include <bdem/core/pair_kinematics.hpp>
+#include <bdem/core/vector.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+
+namespace bdem {
+
+struct BondBatch {
+  static constexpr std::size_t size = 16;
+  // Kinematics (pair_frame of each bond) and strains.
+  alignas(64) double normal[3][size];
+  alignas(64) double distance[size];
+  alignas(64) double arm_i[3][size];
+  alignas(64) double arm_j[3][size];
+  alignas(64) double relative_velocity[3][size];
+  alignas(64) double strain_normal[size];
+  alignas(64) double strain_shear[3][size];  // the law may return it (slip)
+  // Set by the caller from the laws: stress and -area.
+  alignas(64) double stress_normal[size];
+  alignas(64) double stress_shear[3][size];
+  alignas(64) double minus_area[size];
+  // Force on j (-area (sigma_n n + tau)) and the torques arm x force.
+  alignas(64) double force[3][size];
+  alignas(64) double torque_i[3][size];
+  alignas(64) double torque_j[3][size];
+};
+
+// The bond arrays the kinematics reads.
+struct BondBatchInput {
+  const Index* i;
+  const Index* j;
+  const Vec3<double>* x;
+  const Vec3<double>* v;
+  const Vec3<double>* w;
+  const double* branch;
+  const double* length0;
+  const Vec3<double>* shear;
+  double dt;
+  const Index* list = nullptr;  // bond k of the batch is list[k] (nullptr: k itself)
+};
+
+#if defined(BDEM_HAS_LANES)
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // (see pair_kinematics_lanes)
+// Bonds b .. b + n (1 <= n <= 16; or list[b .. b + n)) into slots 0 .. n;
+// lanes past n repeat the last bond (computed, never used).
+template <class L>
+inline void bond_batch_kinematics(const BondBatchInput& in, std::size_t b, std::size_t n,
+                                  BondBatch& out) {
+  constexpr int W = L::width;
+  for (std::size_t q = 0; q < n; q += W) {
+    PairInput pair[W];
+    std::size_t bond_of[W];
+    for (int l = 0; l < W; ++l) {
+      const std::size_t k = b + std::min(q + std::size_t(l), n - 1);
+      const std::size_t c = in.list ? std::size_t(in.list[k]) : k;
+      const Index i = in.i[c], j = in.j[c];
+      bond_of[l] = c;
+      pair[l] = {&in.x[i], &in.x[j], &in.v[i], &in.v[j], &in.w[i], &in.w[j], in.branch[c]};
+    }
+    auto bond = [&](int l) { return bond_of[l]; };
+    L u[3];
+    for (int k = 0; k < 3; ++k) u[k] = L::make([&](int l) { return in.shear[bond(l)][k]; });
+    PairFrameLanes<L> f;
+    pair_kinematics_lanes<L>(pair, in.dt, u, f);
+    const L l0 = L::make([&](int l) { return in.length0[bond(l)]; });
+    f.distance.store(&out.distance[q]);
+    ((f.distance - l0) / l0).store(&out.strain_normal[q]);
+    for (int k = 0; k < 3; ++k) {
+      f.normal[k].store(&out.normal[k][q]);
+      f.arm_i[k].store(&out.arm_i[k][q]);
+      f.arm_j[k].store(&out.arm_j[k][q]);
+      f.relative_velocity[k].store(&out.relative_velocity[k][q]);
+      (u[k] / l0).store(&out.strain_shear[k][q]);
+    }
+  }
+}
+
+// force_j = -area (sigma_n n + tau); torques arm x force_j (as Eigen's cross).
+template <class L>
+inline void bond_batch_forces(BondBatch& out, std::size_t n) {
+  constexpr int W = L::width;
+  for (std::size_t q = 0; q < n; q += W) {
+    const L minus_area = L::load(&out.minus_area[q]);
+    const L sn = L::load(&out.stress_normal[q]);
+    L fc[3], aj[3], ai[3];
+    for (int k = 0; k < 3; ++k) {
+      fc[k] = minus_area * (sn * L::load(&out.normal[k][q]) + L::load(&out.stress_shear[k][q]));
+      aj[k] = L::load(&out.arm_j[k][q]);
+      ai[k] = L::load(&out.arm_i[k][q]);
+      fc[k].store(&out.force[k][q]);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      (aj[k1] * fc[k2] - aj[k2] * fc[k1]).store(&out.torque_j[k][q]);
+      (ai[k1] * fc[k2] - ai[k2] * fc[k1]).store(&out.torque_i[k][q]);
+    }
+  }
+}
+
+#pragma GCC diagnostic pop
+
+BDEM_LANES_KERNEL("sse2")
+inline void bond_batch_kinematics_2(const BondBatchInput& in, std::size_t b, std::size_t n,
+                                    BondBatch& out) {
+  bond_batch_kinematics<Lanes<2>>(in, b, n, out);
+}
+BDEM_LANES_KERNEL("sse2") inline void bond_batch_forces_2(BondBatch& out, std::size_t n) {
+  bond_batch_forces<Lanes<2>>(out, n);
+}
+BDEM_LANES_KERNEL("avx")
+inline void bond_batch_kinematics_4(const BondBatchInput& in, std::size_t b, std::size_t n,
+                                    BondBatch& out) {
+  bond_batch_kinematics<Lanes<4>>(in, b, n, out);
+}
+BDEM_LANES_KERNEL("avx") inline void bond_batch_forces_4(BondBatch& out, std::size_t n) {
+  bond_batch_forces<Lanes<4>>(out, n);
+}
+BDEM_LANES_KERNEL("avx512f")
+inline void bond_batch_kinematics_8(const BondBatchInput& in, std::size_t b, std::size_t n,
+                                    BondBatch& out) {
+  bond_batch_kinematics<Lanes<8>>(in, b, n, out);
+}
+BDEM_LANES_KERNEL("avx512f") inline void bond_batch_forces_8(BondBatch& out, std::size_t n) {
+  bond_batch_forces<Lanes<8>>(out, n);
+}
+
+#endif
+
+struct BondBatchKernels {
+  void (*kinematics)(const BondBatchInput&, std::size_t, std::size_t, BondBatch&) = nullptr;
+  void (*forces)(BondBatch&, std::size_t) = nullptr;
+  unsigned width = 1;  // 1: none (the caller's scalar path)
+};
+
+// The kernels of `width` lanes (0: the widest this machine runs; 1: none).
+inline BondBatchKernels bond_batch_kernels(unsigned width) {
+  if (width == 0) width = widest_vector_width();
+  require(vector_width_supported(width), "vector_width", width,
+          detail::concat("is not run by this machine or build (widest: ", widest_vector_width(),
+                         "; 1, 2, 4 or 8 lanes of doubles)"));
+#if defined(BDEM_HAS_LANES)
+  switch (width) {
+    case 2: return {&bond_batch_kinematics_2, &bond_batch_forces_2, 2};
+    case 4: return {&bond_batch_kinematics_4, &bond_batch_forces_4, 4};
+    case 8: return {&bond_batch_kinematics_8, &bond_batch_forces_8, 8};
+    default: break;
+  }
+#endif
+  return {};
+}
+
+}  // namespace bdem

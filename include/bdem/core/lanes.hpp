@@ -1,0 +1,138 @@
+#pragma once
+// Lanes<W>: W doubles in one x86 vector register (2: SSE2, 4: AVX,
+// 8: AVX-512F), with the few operations the pair kernels need. Every
+// operation is the IEEE operation of the scalar code, lane by lane, so a
+// kernel written once on Lanes<W> gives bit-identical results at every
+// width (and to the scalar code it mirrors).
+//
+// The binary stays portable: the 4- and 8-lane operations carry a target
+// attribute, and a kernel instantiated on them must be called from a
+// function with the same target (BDEM_LANES_KERNEL), which inlines them
+// (flatten). vector_width_supported() says at run time what the CPU and OS
+// offer. Those kernels are compiled with fp-contract=off: AVX-512F has
+// fused multiply-adds, and GCC would otherwise contract a * b + c into one
+// rounding where the scalar code has two.
+#include <cstddef>
+#include <initializer_list>
+
+#if defined(__x86_64__) && defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define BDEM_HAS_LANES 1
+#endif
+
+namespace bdem {
+
+#if defined(BDEM_HAS_LANES)
+
+#if defined(__clang__)
+#define BDEM_LANES_KERNEL(isa) [[gnu::target(isa), gnu::flatten]]
+#else
+#define BDEM_LANES_KERNEL(isa) [[gnu::target(isa), gnu::flatten, gnu::optimize("fp-contract=off")]]
+#endif
+
+template <int W>
+struct Lanes;
+
+template <>
+struct Lanes<2> {
+  static constexpr int width = 2;
+  using Mask = __m128d;
+  __m128d v;
+  // Lane l holds f(l).
+  template <class F>
+  static Lanes make(F f) {
+    return {_mm_set_pd(f(1), f(0))};
+  }
+  static Lanes broadcast(double a) { return {_mm_set1_pd(a)}; }
+  static Lanes load(const double* p) { return {_mm_loadu_pd(p)}; }
+  void store(double* p) const { _mm_storeu_pd(p, v); }
+  friend Lanes operator+(Lanes a, Lanes b) { return {_mm_add_pd(a.v, b.v)}; }
+  friend Lanes operator-(Lanes a, Lanes b) { return {_mm_sub_pd(a.v, b.v)}; }
+  friend Lanes operator*(Lanes a, Lanes b) { return {_mm_mul_pd(a.v, b.v)}; }
+  friend Lanes operator/(Lanes a, Lanes b) { return {_mm_div_pd(a.v, b.v)}; }
+  friend Lanes sqrt(Lanes a) { return {_mm_sqrt_pd(a.v)}; }
+  friend Mask positive(Lanes a) { return _mm_cmpgt_pd(a.v, _mm_setzero_pd()); }
+  // mask ? a : b, lane by lane, bit for bit.
+  friend Lanes select(Mask m, Lanes a, Lanes b) {
+    return {_mm_or_pd(_mm_and_pd(m, a.v), _mm_andnot_pd(m, b.v))};
+  }
+};
+
+#define BDEM_AVX [[gnu::target("avx")]]
+template <>
+struct Lanes<4> {
+  static constexpr int width = 4;
+  using Mask = __m256d;
+  __m256d v;
+  template <class F>
+  BDEM_AVX static Lanes make(F f) {
+    return {_mm256_set_pd(f(3), f(2), f(1), f(0))};
+  }
+  BDEM_AVX static Lanes broadcast(double a) { return {_mm256_set1_pd(a)}; }
+  BDEM_AVX static Lanes load(const double* p) { return {_mm256_loadu_pd(p)}; }
+  BDEM_AVX void store(double* p) const { _mm256_storeu_pd(p, v); }
+  BDEM_AVX friend Lanes operator+(Lanes a, Lanes b) { return {_mm256_add_pd(a.v, b.v)}; }
+  BDEM_AVX friend Lanes operator-(Lanes a, Lanes b) { return {_mm256_sub_pd(a.v, b.v)}; }
+  BDEM_AVX friend Lanes operator*(Lanes a, Lanes b) { return {_mm256_mul_pd(a.v, b.v)}; }
+  BDEM_AVX friend Lanes operator/(Lanes a, Lanes b) { return {_mm256_div_pd(a.v, b.v)}; }
+  BDEM_AVX friend Lanes sqrt(Lanes a) { return {_mm256_sqrt_pd(a.v)}; }
+  BDEM_AVX friend Mask positive(Lanes a) {
+    return _mm256_cmp_pd(a.v, _mm256_setzero_pd(), _CMP_GT_OQ);
+  }
+  BDEM_AVX friend Lanes select(Mask m, Lanes a, Lanes b) { return {_mm256_blendv_pd(b.v, a.v, m)}; }
+};
+#undef BDEM_AVX
+
+#define BDEM_AVX512 [[gnu::target("avx512f")]]
+template <>
+struct Lanes<8> {
+  static constexpr int width = 8;
+  using Mask = __mmask8;
+  __m512d v;
+  template <class F>
+  BDEM_AVX512 static Lanes make(F f) {
+    return {_mm512_set_pd(f(7), f(6), f(5), f(4), f(3), f(2), f(1), f(0))};
+  }
+  BDEM_AVX512 static Lanes broadcast(double a) { return {_mm512_set1_pd(a)}; }
+  BDEM_AVX512 static Lanes load(const double* p) { return {_mm512_loadu_pd(p)}; }
+  BDEM_AVX512 void store(double* p) const { _mm512_storeu_pd(p, v); }
+  BDEM_AVX512 friend Lanes operator+(Lanes a, Lanes b) { return {_mm512_add_pd(a.v, b.v)}; }
+  BDEM_AVX512 friend Lanes operator-(Lanes a, Lanes b) { return {_mm512_sub_pd(a.v, b.v)}; }
+  BDEM_AVX512 friend Lanes operator*(Lanes a, Lanes b) { return {_mm512_mul_pd(a.v, b.v)}; }
+  BDEM_AVX512 friend Lanes operator/(Lanes a, Lanes b) { return {_mm512_div_pd(a.v, b.v)}; }
+  // (the masked form: GCC 12's _mm512_sqrt_pd trips -Wuninitialized)
+  BDEM_AVX512 friend Lanes sqrt(Lanes a) { return {_mm512_maskz_sqrt_pd(__mmask8(0xff), a.v)}; }
+  BDEM_AVX512 friend Mask positive(Lanes a) {
+    return _mm512_cmp_pd_mask(a.v, _mm512_setzero_pd(), _CMP_GT_OQ);
+  }
+  BDEM_AVX512 friend Lanes select(Mask m, Lanes a, Lanes b) {
+    return {_mm512_mask_blend_pd(m, b.v, a.v)};
+  }
+};
+#undef BDEM_AVX512
+
+// Whether this CPU (and OS) runs W-lane kernels: 1 (scalar) and 2 always.
+inline bool vector_width_supported(unsigned width) {
+  switch (width) {
+    case 1:
+    case 2: return true;
+    case 4: return __builtin_cpu_supports("avx");
+    case 8: return __builtin_cpu_supports("avx512f");
+    default: return false;
+  }
+}
+
+#else
+
+inline bool vector_width_supported(unsigned width) { return width == 1; }
+
+#endif
+
+// The widest width this machine runs (8, 4, 2 or 1).
+inline unsigned widest_vector_width() {
+  for (unsigned w : {8u, 4u, 2u})
+    if (vector_width_supported(w)) return w;
+  return 1;
+}
+
+}  // namespace bdem
