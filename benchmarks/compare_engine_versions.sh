@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 old=${1:-169191d}
 seconds=${2:-40}
 rounds=${3:-3}
-work=out/engine_versions
+work=${WORK:-out/engine_versions}
 mkdir -p "$work"
 root=$(pwd)
 
@@ -30,6 +30,9 @@ root, out = sys.argv[1], sys.argv[2]
 c = json.load(open(f"{root}/examples/configs/cyclic_default.json"))
 c["run"]["vtk"] = False
 c["packing"]["file"] = f"{root}/examples/data/default_packing.txt"
+# Keys added after the old engine (its driver refuses unknown keys): both
+# engines run without them.
+c.get("model", {}).pop("caps", None)
 json.dump(c, open(out, "w"), indent=1)
 PY
 

@@ -47,6 +47,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sys/resource.h>
@@ -321,7 +322,7 @@ inline UniaxialResult run_uniaxial(UniaxialRun& r, const UniaxialSettings& s,
     row.stress = st.stress();
     row.stress_top = st.stress_top();
     row.stress_bottom = st.stress_bottom();
-    row.bonds = sim.bonds().size();
+    row.bonds = std::as_const(sim).bonds().size();
     row.damaged_bonds = damaged_bonds(sim);
     row.contacts = sim.active_contacts();
     row.wall = wall;
@@ -343,7 +344,9 @@ inline UniaxialResult run_uniaxial(UniaxialRun& r, const UniaxialSettings& s,
     for (std::uint64_t k = 0; k < chunk; ++k) {
       sim.step();
       st.after_step(sim);
-      out.interaction_steps += double(sim.bonds().size() + sim.active_contacts());
+      // (the const accessor: the other one sums the bond energy and drops the
+      // engine's cached incidence and team routes, for callers that edit bonds)
+      out.interaction_steps += double(std::as_const(sim).bonds().size() + sim.active_contacts());
     }
     wall += std::chrono::duration<double>(clock::now() - t0).count();
     out.cpu += process_cpu_seconds() - c0;

@@ -162,8 +162,10 @@ public:
   static BondStress<S> respond(const Params& p, State& s, BondStrain<S>& e) {
     const S E = p.E_b;
     const S eps = e.normal;
-    S ept = p.beta_p * std::max(S(0), s.kappa_t - p.eps_t0());
-    S epc = p.beta_p * std::max(S(0), s.kappa_c - p.eps_c0());
+    // (beta_p = 0, the default: no plastic offsets, and no divisions for them)
+    const bool plastic = p.beta_p != S(0);
+    S ept = plastic ? p.beta_p * std::max(S(0), s.kappa_t - p.eps_t0()) : S(0);
+    S epc = plastic ? p.beta_p * std::max(S(0), s.kappa_c - p.eps_c0()) : S(0);
     S sigma;
     if (eps >= ept - epc) {
       // Tension branch; the tensile envelope strain is measured from the
