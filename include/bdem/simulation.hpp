@@ -417,6 +417,9 @@ public:
   // Accessors.
   ParticleStore<S>& particles() { return particles_; }
   const ParticleStore<S>& particles() const { return particles_; }
+  // For callers that edit bonds: sums the bond energy first and drops the
+  // cached incidence and team routes (an O(bonds) cost at the next step).
+  // To read, use the const one (std::as_const(sim).bonds()).
   Bonds& bonds() {
     update_bond_energy();
     bond_incidence_valid_ = team_routes_valid_ = false;  // the caller may add or reorder bonds
