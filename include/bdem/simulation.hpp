@@ -348,7 +348,7 @@ public:
     const int threads = settings_.force_scheme == ForceScheme::direct
                             ? 1
                             : team_size(work, parallel_min_interactions);
-    const IntegratorSettings<S> integ{settings_.local_damping, settings_.gravity};
+    const IntegratorSettings<S> integ{settings_.local_damping, settings_.gravity, batch_kernels_.width};
     StepReport<S> report;
     if (threads > 1 || settings_.force_scheme == ForceScheme::gather) {
       report = team_step(threads, team_scheme(threads), integ, clock);

@@ -126,6 +126,7 @@ inline void bond_batch_kinematics_2(const BondBatchInput& in, std::size_t b, std
 BDEM_LANES_KERNEL("sse2") inline void bond_batch_forces_2(BondBatch& out, std::size_t n) {
   bond_batch_forces<Lanes<2>>(out, n);
 }
+#if defined(BDEM_HAS_WIDE_LANES)
 BDEM_LANES_KERNEL("avx")
 inline void bond_batch_kinematics_4(const BondBatchInput& in, std::size_t b, std::size_t n,
                                     BondBatch& out) {
@@ -142,6 +143,7 @@ inline void bond_batch_kinematics_8(const BondBatchInput& in, std::size_t b, std
 BDEM_LANES_KERNEL("avx512f") inline void bond_batch_forces_8(BondBatch& out, std::size_t n) {
   bond_batch_forces<Lanes<8>>(out, n);
 }
+#endif
 
 #endif
 
@@ -160,8 +162,10 @@ inline BondBatchKernels bond_batch_kernels(unsigned width) {
 #if defined(BDEM_HAS_LANES)
   switch (width) {
     case 2: return {&bond_batch_kinematics_2, &bond_batch_forces_2, 2};
+#if defined(BDEM_HAS_WIDE_LANES)
     case 4: return {&bond_batch_kinematics_4, &bond_batch_forces_4, 4};
     case 8: return {&bond_batch_kinematics_8, &bond_batch_forces_8, 8};
+#endif
     default: break;
   }
 #endif

@@ -13,11 +13,18 @@
 // fused multiply-adds, and GCC would otherwise contract a * b + c into one
 // rounding where the scalar code has two.
 #include <cstddef>
+#include <cstdint>
 #include <initializer_list>
 
 #if defined(__x86_64__) && defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
 #define BDEM_HAS_LANES 1
+// The 4- and 8-lane kernels rely on GCC inlining the generic templates into
+// their target functions before it checks the vector ABI; clang checks
+// first and refuses, so clang builds get the 2-lane kernels only.
+#if !defined(__clang__)
+#define BDEM_HAS_WIDE_LANES 1
+#endif
 #endif
 
 namespace bdem {
@@ -52,12 +59,20 @@ struct Lanes<2> {
   friend Lanes operator/(Lanes a, Lanes b) { return {_mm_div_pd(a.v, b.v)}; }
   friend Lanes sqrt(Lanes a) { return {_mm_sqrt_pd(a.v)}; }
   friend Mask positive(Lanes a) { return _mm_cmpgt_pd(a.v, _mm_setzero_pd()); }
+  friend Mask less_equal(Lanes a, Lanes b) { return _mm_cmple_pd(a.v, b.v); }
+  static int bits(Mask m) { return _mm_movemask_pd(m); }
+  friend Lanes abs(Lanes a) { return {_mm_andnot_pd(_mm_set1_pd(-0.0), a.v)}; }
+  // |magnitude| with the sign of s (magnitude >= 0), bit for bit.
+  friend Lanes with_sign_of(Lanes magnitude, Lanes s) {
+    return {_mm_or_pd(magnitude.v, _mm_and_pd(_mm_set1_pd(-0.0), s.v))};
+  }
   // mask ? a : b, lane by lane, bit for bit.
   friend Lanes select(Mask m, Lanes a, Lanes b) {
     return {_mm_or_pd(_mm_and_pd(m, a.v), _mm_andnot_pd(m, b.v))};
   }
 };
 
+#if defined(BDEM_HAS_WIDE_LANES)
 #define BDEM_AVX [[gnu::target("avx")]]
 template <>
 struct Lanes<4> {
@@ -80,6 +95,12 @@ struct Lanes<4> {
     return _mm256_cmp_pd(a.v, _mm256_setzero_pd(), _CMP_GT_OQ);
   }
   BDEM_AVX friend Lanes select(Mask m, Lanes a, Lanes b) { return {_mm256_blendv_pd(b.v, a.v, m)}; }
+  BDEM_AVX friend Mask less_equal(Lanes a, Lanes b) { return _mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ); }
+  BDEM_AVX static int bits(Mask m) { return _mm256_movemask_pd(m); }
+  BDEM_AVX friend Lanes abs(Lanes a) { return {_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)}; }
+  BDEM_AVX friend Lanes with_sign_of(Lanes magnitude, Lanes s) {
+    return {_mm256_or_pd(magnitude.v, _mm256_and_pd(_mm256_set1_pd(-0.0), s.v))};
+  }
 };
 #undef BDEM_AVX
 
@@ -108,16 +129,34 @@ struct Lanes<8> {
   BDEM_AVX512 friend Lanes select(Mask m, Lanes a, Lanes b) {
     return {_mm512_mask_blend_pd(m, b.v, a.v)};
   }
+  BDEM_AVX512 friend Mask less_equal(Lanes a, Lanes b) {
+    return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ);
+  }
+  BDEM_AVX512 static int bits(Mask m) { return int(m); }
+  // (AVX-512F has no vandpd on zmm: the sign bit through the integer view)
+  BDEM_AVX512 friend Lanes abs(Lanes a) {
+    return {_mm512_castsi512_pd(_mm512_and_epi64(_mm512_castpd_si512(a.v),
+                                                 _mm512_set1_epi64(0x7fffffffffffffff)))};
+  }
+  BDEM_AVX512 friend Lanes with_sign_of(Lanes magnitude, Lanes s) {
+    const __m512i sign = _mm512_and_epi64(_mm512_castpd_si512(s.v),
+                                          _mm512_set1_epi64(std::int64_t(0x8000000000000000ull)));
+    return {_mm512_castsi512_pd(_mm512_or_epi64(_mm512_castpd_si512(magnitude.v), sign))};
+  }
 };
 #undef BDEM_AVX512
+#endif  // BDEM_HAS_WIDE_LANES
 
-// Whether this CPU (and OS) runs W-lane kernels: 1 (scalar) and 2 always.
+// Whether this CPU (and OS) and build run W-lane kernels: 1 (scalar) and 2
+// always.
 inline bool vector_width_supported(unsigned width) {
   switch (width) {
     case 1:
     case 2: return true;
+#if defined(BDEM_HAS_WIDE_LANES)
     case 4: return __builtin_cpu_supports("avx");
     case 8: return __builtin_cpu_supports("avx512f");
+#endif
     default: return false;
   }
 }

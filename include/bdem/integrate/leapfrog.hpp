@@ -20,9 +20,7 @@
 #include <type_traits>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include <bdem/core/lanes.hpp>
 
 namespace bdem {
 
@@ -48,6 +46,143 @@ inline S cundall_estimate(S f, S v, S q, S m, S alpha) {
     return cundall(f, v + q / m, alpha);
   return f - std::copysign(alpha * std::abs(f), a);
 }
+
+#if defined(BDEM_HAS_LANES)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // (see pair_kinematics_lanes)
+// Leapfrog::advance_block for particles b0 .. (the largest multiple of W
+// that fits), W = L::width at a time; adds the block sums particle by
+// particle in order to sums[0..3]; returns the first particle not done.
+template <class L>
+inline std::size_t leapfrog_lanes(ParticleStore<double>& p, double dt,
+                                  const IntegratorSettings<double>& set, std::size_t b0,
+                                  std::size_t b1, double (&sums)[4]) {
+  constexpr int W = L::width;
+  const double alpha = set.local_damping;
+  Vec3<double>* const force = p.force.data();
+  Vec3<double>* const torque = p.torque.data();
+  Vec3<double>* const velocity = p.velocity.data();
+  Vec3<double>* const spin = p.spin.data();
+  Vec3<double>* const position = p.position.data();
+  const double* const mass = p.mass.data();
+  const double* const inertia = p.inertia.data();
+  const L half = L::broadcast(0.5), vdt = L::broadcast(dt), half_dt = L::broadcast(0.5 * dt);
+  const L valpha = L::broadcast(alpha);
+  const L four_eps = L::broadcast(4 * std::numeric_limits<double>::epsilon());
+  // cundall_estimate, lane by lane; the lanes in its band of doubt go to cundall().
+  auto damp = [&](const L& f0, const L& v, const L& m) {
+    const L q = half_dt * f0;
+    const L mv = m * v;
+    const L a = mv + q;
+    const L doubt = four_eps * (abs(mv) + abs(q));
+    L r = f0 - with_sign_of(valpha * abs(f0), a);
+    const int unsure = L::bits(less_equal(abs(a), doubt));
+    if (unsure) [[unlikely]] {
+      alignas(64) double rr[W], ff[W], vv[W], qq[W], mm[W];
+      r.store(rr);
+      f0.store(ff);
+      v.store(vv);
+      q.store(qq);
+      m.store(mm);
+      for (int l = 0; l < W; ++l)
+        if (unsure & (1 << l)) rr[l] = cundall(ff[l], vv[l] + qq[l] / mm[l], alpha);
+      r = L::load(rr);
+    }
+    return r;
+  };
+  auto dot = [](const L* a, const L* b) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; };
+  std::size_t i = b0;
+  for (; i + W <= b1; i += W) {
+    auto column = [&](const Vec3<double>* a, int c) { return L::make([&](int l) { return a[i + l][c]; }); };
+    const L m = L::make([&](int l) { return mass[i + l]; });
+    const L I = L::make([&](int l) { return inertia[i + l]; });
+    L F[3], f[3], T[3], t[3], vo[3], wo[3], vn[3], wn[3], vm[3], wm[3], g[3];
+    for (int c = 0; c < 3; ++c) {
+      g[c] = m * L::broadcast(set.gravity[c]);
+      F[c] = column(force, c) + g[c];
+      f[c] = F[c];
+      T[c] = column(torque, c);
+      t[c] = T[c];
+      vo[c] = column(velocity, c);
+      wo[c] = column(spin, c);
+    }
+    if (alpha > 0)
+      for (int c = 0; c < 3; ++c) {
+        f[c] = damp(F[c], vo[c], m);
+        t[c] = damp(T[c], wo[c], I);
+      }
+    const L dtm = vdt / m, dti = vdt / I;
+    for (int c = 0; c < 3; ++c) {
+      vn[c] = vo[c] + dtm * f[c];
+      wn[c] = wo[c] + dti * t[c];
+      vm[c] = half * (vo[c] + vn[c]);
+      wm[c] = half * (wo[c] + wn[c]);
+    }
+    L df[3], dtq[3], mv[3];
+    for (int c = 0; c < 3; ++c) {
+      // (force + m g - f): the applied force, re-added as the scalar code does.
+      df[c] = (column(force, c) + g[c]) - f[c];
+      dtq[c] = T[c] - t[c];
+      mv[c] = vdt * vn[c];
+    }
+    alignas(64) double out[4][W], lane[3][W];
+    (half * (m * dot(vm, vm) + I * dot(wm, wm))).store(out[0]);
+    ((dot(df, vm) + dot(dtq, wm)) * vdt).store(out[1]);
+    (dot(g, vm) * vdt).store(out[2]);
+    dot(mv, mv).store(out[3]);
+    auto scatter = [&](Vec3<double>* a, const L (&value)[3]) {
+      for (int c = 0; c < 3; ++c) value[c].store(lane[c]);
+      for (int l = 0; l < W; ++l) a[i + l] = Vec3<double>(lane[0][l], lane[1][l], lane[2][l]);
+    };
+    scatter(velocity, vn);
+    scatter(spin, wn);
+    L x[3];
+    for (int c = 0; c < 3; ++c) x[c] = column(position, c) + mv[c];
+    scatter(position, x);
+    for (int l = 0; l < W; ++l) {
+      sums[0] += out[0][l];
+      sums[1] += out[1][l];
+      sums[2] += out[2][l];
+      sums[3] = std::max(sums[3], out[3][l]);
+    }
+  }
+  return i;
+}
+#pragma GCC diagnostic pop
+
+using LeapfrogKernel = std::size_t (*)(ParticleStore<double>&, double, const IntegratorSettings<double>&,
+                                       std::size_t, std::size_t, double (&)[4]);
+BDEM_LANES_KERNEL("sse2")
+inline std::size_t leapfrog_2(ParticleStore<double>& p, double dt, const IntegratorSettings<double>& set,
+                              std::size_t b0, std::size_t b1, double (&sums)[4]) {
+  return leapfrog_lanes<Lanes<2>>(p, dt, set, b0, b1, sums);
+}
+#if defined(BDEM_HAS_WIDE_LANES)
+BDEM_LANES_KERNEL("avx")
+inline std::size_t leapfrog_4(ParticleStore<double>& p, double dt, const IntegratorSettings<double>& set,
+                              std::size_t b0, std::size_t b1, double (&sums)[4]) {
+  return leapfrog_lanes<Lanes<4>>(p, dt, set, b0, b1, sums);
+}
+BDEM_LANES_KERNEL("avx512f")
+inline std::size_t leapfrog_8(ParticleStore<double>& p, double dt, const IntegratorSettings<double>& set,
+                              std::size_t b0, std::size_t b1, double (&sums)[4]) {
+  return leapfrog_lanes<Lanes<8>>(p, dt, set, b0, b1, sums);
+}
+#endif
+// The kernel of `width` lanes (0: the widest this machine runs; 1: none).
+inline LeapfrogKernel leapfrog_kernel(unsigned width) {
+  static const unsigned widest = widest_vector_width();
+  if (width == 0 || !vector_width_supported(width)) width = widest;
+  switch (width) {
+    case 2: return &leapfrog_2;
+#if defined(BDEM_HAS_WIDE_LANES)
+    case 4: return &leapfrog_4;
+    case 8: return &leapfrog_8;
+#endif
+    default: return nullptr;
+  }
+}
+#endif
 }  // namespace detail
 
 template <class S = double>
@@ -84,100 +219,17 @@ struct Leapfrog {
     const S* const inertia = p.inertia.data();
     S kinetic = 0, damping = 0, gravity = 0, max_move2 = 0;
     std::size_t i = b0;
-#if defined(__SSE2__)
+#if defined(BDEM_HAS_LANES)
     if constexpr (std::is_same_v<S, double>) {
-      // Two particles per SSE2 lane pair: the same operations per particle,
-      // the sums taken particle by particle in order (bit-identical).
-      const __m128d sign = _mm_set1_pd(-0.0);
-      const __m128d half = _mm_set1_pd(0.5), vdt = _mm_set1_pd(dt), half_dt = _mm_set1_pd(S(0.5) * dt);
-      const __m128d valpha = _mm_set1_pd(alpha), four_eps = _mm_set1_pd(S(4) * std::numeric_limits<S>::epsilon());
-      auto lanes = [](double a, double b) { return _mm_set_pd(b, a); };
-      auto damp = [&](__m128d f0, __m128d v, __m128d m) {
-        const __m128d q = _mm_mul_pd(half_dt, f0);
-        const __m128d mv = _mm_mul_pd(m, v);
-        const __m128d a = _mm_add_pd(mv, q);
-        const __m128d doubt =
-            _mm_mul_pd(four_eps, _mm_add_pd(_mm_andnot_pd(sign, mv), _mm_andnot_pd(sign, q)));
-        const __m128d mag = _mm_mul_pd(valpha, _mm_andnot_pd(sign, f0));
-        __m128d r = _mm_sub_pd(f0, _mm_or_pd(mag, _mm_and_pd(sign, a)));
-        const int unsure = _mm_movemask_pd(_mm_cmple_pd(_mm_andnot_pd(sign, a), doubt));
-        if (unsure) [[unlikely]] {
-          alignas(16) double rr[2], ff[2], vv[2], qq[2], mm[2];
-          _mm_store_pd(rr, r);
-          _mm_store_pd(ff, f0);
-          _mm_store_pd(vv, v);
-          _mm_store_pd(qq, q);
-          _mm_store_pd(mm, m);
-          for (int l = 0; l < 2; ++l)
-            if (unsure & (1 << l)) rr[l] = detail::cundall(ff[l], vv[l] + qq[l] / mm[l], alpha);
-          r = _mm_load_pd(rr);
-        }
-        return r;
-      };
-      auto dot = [](const __m128d* a, const __m128d* b) {
-        return _mm_add_pd(_mm_add_pd(_mm_mul_pd(a[0], b[0]), _mm_mul_pd(a[1], b[1])), _mm_mul_pd(a[2], b[2]));
-      };
-      for (; i + 1 < b1; i += 2) {
-        const std::size_t j = i + 1;
-        const __m128d m = lanes(mass[i], mass[j]), I = lanes(inertia[i], inertia[j]);
-        __m128d F[3], f[3], T[3], t[3], vo[3], wo[3], vn[3], wn[3], vm[3], wm[3], g[3];
-        for (int c = 0; c < 3; ++c) {
-          g[c] = _mm_mul_pd(m, _mm_set1_pd(set.gravity[c]));
-          F[c] = _mm_add_pd(lanes(force[i][c], force[j][c]), g[c]);
-          f[c] = F[c];
-          T[c] = lanes(torque[i][c], torque[j][c]);
-          t[c] = T[c];
-          vo[c] = lanes(velocity[i][c], velocity[j][c]);
-          wo[c] = lanes(spin[i][c], spin[j][c]);
-        }
-        if (alpha > S(0))
-          for (int c = 0; c < 3; ++c) {
-            f[c] = damp(F[c], vo[c], m);
-            t[c] = damp(T[c], wo[c], I);
-          }
-        const __m128d dtm = _mm_div_pd(vdt, m), dti = _mm_div_pd(vdt, I);
-        for (int c = 0; c < 3; ++c) {
-          vn[c] = _mm_add_pd(vo[c], _mm_mul_pd(dtm, f[c]));
-          wn[c] = _mm_add_pd(wo[c], _mm_mul_pd(dti, t[c]));
-          vm[c] = _mm_mul_pd(half, _mm_add_pd(vo[c], vn[c]));
-          wm[c] = _mm_mul_pd(half, _mm_add_pd(wo[c], wn[c]));
-        }
-        const __m128d ke =
-            _mm_mul_pd(half, _mm_add_pd(_mm_mul_pd(m, dot(vm, vm)), _mm_mul_pd(I, dot(wm, wm))));
-        __m128d df[3], dtq[3];
-        for (int c = 0; c < 3; ++c) {
-          // (force + m g - f): the applied force, re-added as the scalar code does.
-          df[c] = _mm_sub_pd(_mm_add_pd(lanes(force[i][c], force[j][c]), g[c]), f[c]);
-          dtq[c] = _mm_sub_pd(T[c], t[c]);
-        }
-        const __m128d dw = _mm_mul_pd(_mm_add_pd(dot(df, vm), dot(dtq, wm)), vdt);
-        const __m128d gw = _mm_mul_pd(dot(g, vm), vdt);
-        __m128d mv[3];
-        for (int c = 0; c < 3; ++c) mv[c] = _mm_mul_pd(vdt, vn[c]);
-        const __m128d m2 = dot(mv, mv);
-        alignas(16) double out[8][2];
-        _mm_store_pd(out[0], ke);
-        _mm_store_pd(out[1], dw);
-        _mm_store_pd(out[2], gw);
-        _mm_store_pd(out[3], m2);
-        for (int c = 0; c < 3; ++c) {
-          _mm_storel_pd(&velocity[i][c], vn[c]);
-          _mm_storeh_pd(&velocity[j][c], vn[c]);
-          _mm_storel_pd(&spin[i][c], wn[c]);
-          _mm_storeh_pd(&spin[j][c], wn[c]);
-          const __m128d x = _mm_add_pd(lanes(position[i][c], position[j][c]), mv[c]);
-          _mm_storel_pd(&position[i][c], x);
-          _mm_storeh_pd(&position[j][c], x);
-        }
-        kinetic += out[0][0];
-        damping += out[1][0];
-        gravity += out[2][0];
-        max_move2 = std::max(max_move2, out[3][0]);
-        kinetic += out[0][1];
-        damping += out[1][1];
-        gravity += out[2][1];
-        max_move2 = std::max(max_move2, out[3][1]);
-      }
+      // W particles per vector (detail::leapfrog_lanes): the same operations
+      // per particle, the sums taken particle by particle in order.
+      S sums[4] = {0, 0, 0, 0};
+      if (const auto kernel = detail::leapfrog_kernel(set.vector_width))
+        i = kernel(p, dt, set, b0, b1, sums);
+      kinetic = sums[0];
+      damping = sums[1];
+      gravity = sums[2];
+      max_move2 = sums[3];
     }
 #endif
     for (; i < b1; ++i) {
