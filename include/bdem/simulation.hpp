@@ -875,15 +875,7 @@ private:
     auto hand_in = [&](std::size_t b) {
       await(stamp[b], owner.tag);
       shear[b] = out_shear[b];
-      const Index i = bi[b], j = bj[b];
-      if (owned(j)) {
-        force[j] += out_f[b];
-        torque[j] += out_tj[b];
-      }
-      if (owned(i)) {
-        force[i] -= out_f[b];
-        torque[i] -= out_ti[b];
-      }
+      add_handed_sides(b, owner);
       work -= out_power[b];
       if (out_failed[b]) [[unlikely]]
         broken.push_back(out_breakage[b]);
@@ -998,22 +990,26 @@ private:
     partial[1] = work;
   }
 
-  // Adds the sides in [own0, own1) of bonds another thread evaluates.
-  void hand_in_bonds(const Index* list, std::size_t count, const Ownership& owner) {
+  // Adds the sides in [own0, own1) of a hand-over bond from the arrays, as
+  // the scatter of finish() would have.
+  void add_handed_sides(std::size_t b, const Ownership& owner) {
     Vec3<S>* const force = particles_.force.data();
     Vec3<S>* const torque = particles_.torque.data();
+    const Index i = bonds_.i[b], j = bonds_.j[b];
+    if (j >= owner.own0 && j < owner.own1) {
+      force[j] += bond_force_[b];
+      torque[j] += bond_torque_j_[b];
+    }
+    if (i >= owner.own0 && i < owner.own1) {
+      force[i] -= bond_force_[b];
+      torque[i] -= bond_torque_i_[b];
+    }
+  }
+  // The same for bonds another thread evaluates, once each is published.
+  void hand_in_bonds(const Index* list, std::size_t count, const Ownership& owner) {
     for (std::size_t k = 0; k < count; ++k) {
-      const Index b = list[k];
-      await(bond_stamp_[b], owner.tag);
-      const Index i = bonds_.i[b], j = bonds_.j[b];
-      if (j >= owner.own0 && j < owner.own1) {
-        force[j] += bond_force_[b];
-        torque[j] += bond_torque_j_[b];
-      }
-      if (i >= owner.own0 && i < owner.own1) {
-        force[i] -= bond_force_[b];
-        torque[i] -= bond_torque_i_[b];
-      }
+      await(bond_stamp_[list[k]], owner.tag);
+      add_handed_sides(list[k], owner);
     }
   }
 

@@ -118,32 +118,23 @@ inline void bond_batch_forces(BondBatch& out, std::size_t n) {
 
 #pragma GCC diagnostic pop
 
-BDEM_LANES_KERNEL("sse2")
-inline void bond_batch_kinematics_2(const BondBatchInput& in, std::size_t b, std::size_t n,
-                                    BondBatch& out) {
-  bond_batch_kinematics<Lanes<2>>(in, b, n, out);
-}
-BDEM_LANES_KERNEL("sse2") inline void bond_batch_forces_2(BondBatch& out, std::size_t n) {
-  bond_batch_forces<Lanes<2>>(out, n);
-}
+// The kernels of one width, compiled for its instruction set (a target
+// attribute takes a literal, hence the macro).
+#define BDEM_BOND_BATCH_KERNELS(W, isa)                                                        \
+  BDEM_LANES_KERNEL(isa)                                                                       \
+  inline void bond_batch_kinematics_##W(const BondBatchInput& in, std::size_t b, std::size_t n, \
+                                        BondBatch& out) {                                      \
+    bond_batch_kinematics<Lanes<W>>(in, b, n, out);                                            \
+  }                                                                                            \
+  BDEM_LANES_KERNEL(isa) inline void bond_batch_forces_##W(BondBatch& out, std::size_t n) {    \
+    bond_batch_forces<Lanes<W>>(out, n);                                                       \
+  }
+BDEM_BOND_BATCH_KERNELS(2, "sse2")
 #if defined(BDEM_HAS_WIDE_LANES)
-BDEM_LANES_KERNEL("avx")
-inline void bond_batch_kinematics_4(const BondBatchInput& in, std::size_t b, std::size_t n,
-                                    BondBatch& out) {
-  bond_batch_kinematics<Lanes<4>>(in, b, n, out);
-}
-BDEM_LANES_KERNEL("avx") inline void bond_batch_forces_4(BondBatch& out, std::size_t n) {
-  bond_batch_forces<Lanes<4>>(out, n);
-}
-BDEM_LANES_KERNEL("avx512f")
-inline void bond_batch_kinematics_8(const BondBatchInput& in, std::size_t b, std::size_t n,
-                                    BondBatch& out) {
-  bond_batch_kinematics<Lanes<8>>(in, b, n, out);
-}
-BDEM_LANES_KERNEL("avx512f") inline void bond_batch_forces_8(BondBatch& out, std::size_t n) {
-  bond_batch_forces<Lanes<8>>(out, n);
-}
+BDEM_BOND_BATCH_KERNELS(4, "avx")
+BDEM_BOND_BATCH_KERNELS(8, "avx512f")
 #endif
+#undef BDEM_BOND_BATCH_KERNELS
 
 #endif
 

@@ -152,23 +152,19 @@ inline std::size_t leapfrog_lanes(ParticleStore<double>& p, double dt,
 
 using LeapfrogKernel = std::size_t (*)(ParticleStore<double>&, double, const IntegratorSettings<double>&,
                                        std::size_t, std::size_t, double (&)[4]);
-BDEM_LANES_KERNEL("sse2")
-inline std::size_t leapfrog_2(ParticleStore<double>& p, double dt, const IntegratorSettings<double>& set,
-                              std::size_t b0, std::size_t b1, double (&sums)[4]) {
-  return leapfrog_lanes<Lanes<2>>(p, dt, set, b0, b1, sums);
-}
+#define BDEM_LEAPFROG_KERNEL(W, isa)                                                           \
+  BDEM_LANES_KERNEL(isa)                                                                       \
+  inline std::size_t leapfrog_##W(ParticleStore<double>& p, double dt,                         \
+                                  const IntegratorSettings<double>& set, std::size_t b0,        \
+                                  std::size_t b1, double(&sums)[4]) {                           \
+    return leapfrog_lanes<Lanes<W>>(p, dt, set, b0, b1, sums);                                 \
+  }
+BDEM_LEAPFROG_KERNEL(2, "sse2")
 #if defined(BDEM_HAS_WIDE_LANES)
-BDEM_LANES_KERNEL("avx")
-inline std::size_t leapfrog_4(ParticleStore<double>& p, double dt, const IntegratorSettings<double>& set,
-                              std::size_t b0, std::size_t b1, double (&sums)[4]) {
-  return leapfrog_lanes<Lanes<4>>(p, dt, set, b0, b1, sums);
-}
-BDEM_LANES_KERNEL("avx512f")
-inline std::size_t leapfrog_8(ParticleStore<double>& p, double dt, const IntegratorSettings<double>& set,
-                              std::size_t b0, std::size_t b1, double (&sums)[4]) {
-  return leapfrog_lanes<Lanes<8>>(p, dt, set, b0, b1, sums);
-}
+BDEM_LEAPFROG_KERNEL(4, "avx")
+BDEM_LEAPFROG_KERNEL(8, "avx512f")
 #endif
+#undef BDEM_LEAPFROG_KERNEL
 // The kernel of `width` lanes (0: the widest this machine runs; 1: none).
 inline LeapfrogKernel leapfrog_kernel(unsigned width) {
   static const unsigned widest = widest_vector_width();
