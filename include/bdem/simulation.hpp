@@ -815,10 +815,10 @@ private:
 
   // How a bond pass delivers forces (docs/PERFORMANCE.md, section 2):
   //  direct: adds every bond's force and torques to its particles (one thread);
-  //  arrays: writes them, the power F_j . v_rel and the breakage record to
-  //          the per-bond arrays (the two-pass gather; hand-over bonds);
-  //  early:  a hand-over bond of the owned pass: as arrays (its shear
-  //          displacement too), adds the sides in [own0, own1), publishes it;
+  //  arrays: writes them to the per-bond arrays (the two-pass gather);
+  //  early:  a hand-over bond of the owned pass: as arrays, plus its shear
+  //          displacement, power F_j . v_rel and breakage record; adds the
+  //          sides in [own0, own1) and publishes it;
   //  owned:  adds the forces of bonds with both particles in [own0, own1);
   //          a bond with a particle outside is evaluated by another thread
   //          (or before): awaits it, adds its owned side from the arrays,
@@ -827,6 +827,7 @@ private:
   struct Ownership {
     Index own0 = 0, own1 = 0;
     std::uint64_t tag = 0;  // this step's hand-over stamp
+    bool owns(Index p) const { return p >= own0 && p < own1; }
   };
 
   // Bonds b0 .. b1 (or list[b0 .. b1) when a list is given). The arithmetic
@@ -865,10 +866,9 @@ private:
     S work = 0;
     S* const strain_normal = strain_normal_.data();
     auto bond_at = [list](std::size_t k) { return list ? std::size_t(list[k]) : k; };
-    auto owned = [&](Index p) { return p >= owner.own0 && p < owner.own1; };
     // A bond of the owned pass with a particle outside the range.
     auto handed_over = [&](std::size_t b) {
-      if constexpr (Pass == BondPass::owned) return !(owned(bi[b]) && owned(bj[b]));
+      if constexpr (Pass == BondPass::owned) return !(owner.owns(bi[b]) && owner.owns(bj[b]));
       else return false;
     };
     // Its owned side, power and breakage, as finish() would have added them.
@@ -893,23 +893,11 @@ private:
       else shear[b] = e.shear * l0;
       // Power into the bond: -F_j . (v_j - v_i) at the contact point.
       const S power = force_j.dot(relative_velocity);
-      constexpr bool to_arrays = Pass == BondPass::arrays || Pass == BondPass::early;
-      if constexpr (to_arrays) {
+      if constexpr (Pass == BondPass::arrays || Pass == BondPass::early) {
         out_f[b] = force_j;
         out_tj[b] = torque_j;
         out_ti[b] = torque_i;
-        out_power[b] = power;
-      }
-      if constexpr (Pass == BondPass::early) {
-        if (owned(j)) {
-          force[j] += force_j;
-          torque[j] += torque_j;
-        }
-        if (owned(i)) {
-          force[i] -= force_j;
-          torque[i] -= torque_i;
-        }
-      } else if constexpr (!to_arrays) {
+      } else {
         force[j] += force_j;
         force[i] -= force_j;
         torque[j] += torque_j;
@@ -922,12 +910,15 @@ private:
       const bool failed = s.failure != BondFailure::none;
       if (failed) [[unlikely]]
         broken.push_back({b, s.failure, x[i] + arm_i, e.normal, e.shear.norm()});
-      if constexpr (to_arrays) {
+      if constexpr (Pass == BondPass::early) {
+        // What the owners' sweeps take: power, breakage, then the stamp.
+        out_power[b] = power;
         out_failed[b] = failed;
         if (failed) [[unlikely]]
           out_breakage[b] = broken.back();
+        add_handed_sides(b, owner);
+        publish(stamp[b], owner.tag);
       }
-      if constexpr (Pass == BondPass::early) publish(stamp[b], owner.tag);
     };
     auto one = [&](std::size_t b) {
       if (handed_over(b)) return hand_in(b);
@@ -996,11 +987,11 @@ private:
     Vec3<S>* const force = particles_.force.data();
     Vec3<S>* const torque = particles_.torque.data();
     const Index i = bonds_.i[b], j = bonds_.j[b];
-    if (j >= owner.own0 && j < owner.own1) {
+    if (owner.owns(j)) {
       force[j] += bond_force_[b];
       torque[j] += bond_torque_j_[b];
     }
-    if (i >= owner.own0 && i < owner.own1) {
+    if (owner.owns(i)) {
       force[i] -= bond_force_[b];
       torque[i] -= bond_torque_i_[b];
     }
