@@ -20,6 +20,7 @@
 #include <cstring>
 #include <map>
 #include <random>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -61,6 +62,10 @@ struct Outcome {
   Vec3Column<double> contact_shear;
   double stress = 0;
   std::size_t active = 0;
+  // The bonds that remain: law states, shear displacements, outputs.
+  std::vector<Sim::Bonds::LawState> bond_state;
+  Vec3Column<double> bond_shear;
+  std::vector<double> bond_damage, bond_normal_force;
 };
 
 Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vector_width = 0) {
@@ -86,6 +91,11 @@ Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vec
   o.contact_shear = sim.contacts().shear_displacement;
   o.stress = rig.stress();
   o.active = sim.active_contacts();
+  const auto& bonds = std::as_const(sim).bonds();
+  o.bond_state = bonds.state;
+  o.bond_shear = bonds.shear_displacement;
+  o.bond_damage = bonds.damage;
+  o.bond_normal_force = bonds.normal_force;
   set_threads(1);
   return o;
 }
@@ -103,6 +113,11 @@ bool same(const Outcome& a, const Outcome& b) {
   ok = ok && a.contact_i == b.contact_i && a.contact_j == b.contact_j && a.touching == b.touching &&
        same_bits(a.contact_shear, b.contact_shear);
   ok = ok && a.stress == b.stress;
+  const bool bonds_same = same_bits(a.bond_state, b.bond_state) && same_bits(a.bond_shear, b.bond_shear) &&
+                          same_bits(a.bond_damage, b.bond_damage) &&
+                          same_bits(a.bond_normal_force, b.bond_normal_force);
+  if (!bonds_same) std::printf("  differ: bond states, shear displacements, damage or normal forces\n");
+  ok = ok && bonds_same;
   if (!ok) {
     std::printf("  differ: positions %d forces %d energy %d broken %zu/%zu contacts %d shear %d stress %d\n",
                 !same_bits(p.position, q.position), !same_bits(p.force, q.force),

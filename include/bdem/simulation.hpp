@@ -241,9 +241,13 @@ public:
       }
     bond_params_ = table_.bond_columns();
     contact_params_ = table_.contact_columns();
-    if constexpr (std::is_same_v<S, double>)
+    if constexpr (std::is_same_v<S, double>) {
       batch_kernels_ = bond_batch_kernels(settings_.vector_width);
-    else
+      if (batch_kernels_.kinematics) {
+        law_lanes_table_ = LawLanes::table(bond_params_);
+        law_lanes_ = LawLanes::kernel(batch_kernels_.width, law_lanes_table_);
+      }
+    } else
       require(settings_.vector_width <= 1, "vector_width", settings_.vector_width,
               "the vector bond kernel is for double precision; use 0 or 1");
     if (settings_.verlet_skin == S(0) && !particles_.empty())
@@ -871,8 +875,23 @@ private:
       if constexpr (Pass == BondPass::owned) return !(owner.owns(bi[b]) && owner.owns(bj[b]));
       else return false;
     };
+    // The particle i of the current run of bonds (sorted by i) keeps its
+    // force and torque in registers while the run lasts: the same additions
+    // in the same order, without a store-to-load chain through memory from
+    // one bond to the next. (A bond of another i ends the run before it
+    // adds anything, so no bond's j can be the particle held.)
+    constexpr Index none = std::numeric_limits<Index>::max();
+    Index run_i = none;
+    Vec3<S> run_force, run_torque;
+    auto flush_run = [&] {
+      if (run_i == none) return;
+      force[run_i] = run_force;
+      torque[run_i] = run_torque;
+      run_i = none;
+    };
     // Its owned side, power and breakage, as finish() would have added them.
     auto hand_in = [&](std::size_t b) {
+      flush_run();
       await(stamp[b], owner.tag);
       shear[b] = out_shear[b];
       add_handed_sides(b, owner);
@@ -883,8 +902,8 @@ private:
     // After the law: outputs, forces to the particles (or the per-bond
     // arrays), energy sums and the crack record, bond by bond in order.
     auto finish = [&](std::size_t b, const Vec3<S>& relative_velocity, const Vec3<S>& arm_i,
-                      const BondStrain<S>& e, const BondStress<S>& s, const Vec3<S>& force_j,
-                      const Vec3<S>& torque_j, const Vec3<S>& torque_i) {
+                      const BondStrain<S>& e, S stress_normal, S bond_damage, BondFailure failure,
+                      const Vec3<S>& force_j, const Vec3<S>& torque_j, const Vec3<S>& torque_i) {
       const Index i = bi[b], j = bj[b];
       const S l0 = length0[b], area = area_of[b];
       // (A hand-over bond's shear displacement waits in the arrays for its
@@ -898,18 +917,24 @@ private:
         out_tj[b] = torque_j;
         out_ti[b] = torque_i;
       } else {
+        if (i != run_i) {
+          flush_run();
+          run_i = i;
+          run_force = force[i];
+          run_torque = torque[i];
+        }
         force[j] += force_j;
-        force[i] -= force_j;
+        run_force -= force_j;
         torque[j] += torque_j;
-        torque[i] -= torque_i;
+        run_torque -= torque_i;
       }
       work -= power;
-      normal_force[b] = s.normal * area;
-      damage[b] = s.damage;
+      normal_force[b] = stress_normal * area;
+      damage[b] = bond_damage;
       strain_normal[b] = e.normal;
-      const bool failed = s.failure != BondFailure::none;
+      const bool failed = failure != BondFailure::none;
       if (failed) [[unlikely]]
-        broken.push_back({b, s.failure, x[i] + arm_i, e.normal, e.shear.norm()});
+        broken.push_back({b, failure, x[i] + arm_i, e.normal, e.shear.norm()});
       if constexpr (Pass == BondPass::early) {
         // What the owners' sweeps take: power, breakage, then the stamp.
         out_power[b] = power;
@@ -930,53 +955,67 @@ private:
       BondStrain<S> e{(f.distance - l0) / l0, u / l0};
       const BondStress<S> s = BondLawType::respond(params_of[pair[b]], state[b], e);
       const Vec3<S> force_j = -area_of[b] * (s.normal * f.normal + s.shear);
-      finish(b, f.relative_velocity, f.arm_i, e, s, force_j, f.arm_j.cross(force_j),
-             f.arm_i.cross(force_j));
+      finish(b, f.relative_velocity, f.arm_i, e, s.normal, s.damage, s.failure, force_j,
+             f.arm_j.cross(force_j), f.arm_i.cross(force_j));
     };
     std::size_t k = b0;
     if constexpr (std::is_same_v<S, double>) {
       if (batch_kernels_.kinematics) {
         // In batches of 16 bonds: the kinematics and strains in vector lanes
-        // (core/bond_batch.hpp), the laws bond by bond, the forces and
+        // (core/bond_batch.hpp), the laws (their vector path where they have
+        // one, BondLawLanes, and bond by bond for the rest), the forces and
         // torques in lanes, then outputs and forces to the particles in bond
         // order. The same operations per bond as one(): bit-identical.
         const BondBatchInput in{bi, bj, x, v, w, branch, length0, shear, dt, list};
         BondBatch t;
-        BondStress<S> st[BondBatch::size];
+        BondFailure failure[BondBatch::size];
         auto column = [&](const double (&a)[3][BondBatch::size], std::size_t q) {
           return Vec3<S>(a[0][q], a[1][q], a[2][q]);
         };
         while (k < b1) {
           const std::size_t n = std::min(BondBatch::size, b1 - k);
           batch_kernels_.kinematics(in, k, n, t);
+          unsigned skip = 0;  // hand-over bonds (their lanes are not used)
+          if constexpr (Pass == BondPass::owned)
+            for (std::size_t q = 0; q < n; ++q)
+              if (handed_over(bond_at(k + q))) skip |= 1u << q;
+          const unsigned all = (1u << n) - 1;
+          const unsigned by_law =
+              law_lanes_ ? law_lanes_(law_lanes_table_, pair, state, list, k, n, skip, t)
+                         : all & ~skip;
           for (std::size_t q = 0; q < n; ++q) {
+            failure[q] = BondFailure::none;
+            if (!(by_law & (1u << q))) continue;
             const std::size_t c = bond_at(k + q);
-            if (handed_over(c)) continue;  // (its lanes are not used)
             BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
-            st[q] = BondLawType::respond(params_of[pair[c]], state[c], e);
-            t.stress_normal[q] = st[q].normal;
-            t.minus_area[q] = -area_of[c];
+            const BondStress<S> st = BondLawType::respond(params_of[pair[c]], state[c], e);
+            t.stress_normal[q] = st.normal;
+            t.damage[q] = st.damage;
+            failure[q] = st.failure;
             for (int d = 0; d < 3; ++d) {
               t.strain_shear[d][q] = e.shear[d];
-              t.stress_shear[d][q] = st[q].shear[d];
+              t.stress_shear[d][q] = st.shear[d];
             }
           }
+          for (std::size_t q = 0; q < n; ++q) t.minus_area[q] = -area_of[bond_at(k + q)];
           batch_kernels_.forces(t, n);
           for (std::size_t q = 0; q < n; ++q) {
             const std::size_t c = bond_at(k + q);
-            if (handed_over(c)) {
+            if (skip & (1u << q)) {
               hand_in(c);
               continue;
             }
             const BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
-            finish(c, column(t.relative_velocity, q), column(t.arm_i, q), e, st[q],
-                   column(t.force, q), column(t.torque_j, q), column(t.torque_i, q));
+            finish(c, column(t.relative_velocity, q), column(t.arm_i, q), e, t.stress_normal[q],
+                   t.damage[q], failure[q], column(t.force, q), column(t.torque_j, q),
+                   column(t.torque_i, q));
           }
           k += n;
         }
       }
     }
     for (; k < b1; ++k) one(bond_at(k));
+    flush_run();
     partial[0] = S(0);
     partial[1] = work;
   }
@@ -1580,6 +1619,9 @@ private:
   SimulationSettings<S> settings_;
   std::vector<typename BondLawType::Params> bond_params_;
   BondBatchKernels batch_kernels_;
+  using LawLanes = BondLawLanes<BondLawType>;
+  typename LawLanes::Table law_lanes_table_{};
+  typename LawLanes::Kernel law_lanes_ = nullptr;
   std::vector<typename ContactLawType::Params> contact_params_;
   Bonds bonds_;
   Contacts contacts_;

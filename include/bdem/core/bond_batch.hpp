@@ -1,8 +1,9 @@
 #pragma once
 // The vector parts of the bond loop, for a batch of up to 16 bonds in
 // structure-of-arrays form: the kinematics and strains before the laws, the
-// force and torques after them (the laws themselves stay scalar: they
-// branch). Written once on Lanes<W> (core/lanes.hpp) and compiled for W = 2
+// force and torques after them. A law may add a vector path for its common
+// case (BondLawLanes below); the bonds it leaves go through the law's
+// scalar respond(). Written once on Lanes<W> (core/lanes.hpp) and compiled for W = 2
 // (SSE2), 4 (AVX) and 8 (AVX-512F); bond_batch_kernels(width) picks them at
 // run time. Every width does the scalar code's operations per bond, so all
 // give bit-identical results (tests/test_vector_width.cpp).
@@ -14,11 +15,13 @@
 #include <bdem/core/error.hpp>
 #include <bdem/core/lanes.hpp>
 #include <bdem/core/pair_kinematics.hpp>
+#include <bdem/core/phase_table.hpp>
 #include <bdem/core/vector.hpp>
 
 #include <algorithm>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace bdem {
 
@@ -32,9 +35,10 @@ struct BondBatch {
   alignas(64) double relative_velocity[3][size];
   alignas(64) double strain_normal[size];
   alignas(64) double strain_shear[3][size];  // the law may return it (slip)
-  // Set by the caller from the laws: stress and -area.
+  // Set by the caller from the laws: stress, output damage and -area.
   alignas(64) double stress_normal[size];
   alignas(64) double stress_shear[3][size];
+  alignas(64) double damage[size];
   alignas(64) double minus_area[size];
   // Force on j (-area (sigma_n n + tau)) and the torques arm x force.
   alignas(64) double force[3][size];
@@ -137,6 +141,29 @@ BDEM_BOND_BATCH_KERNELS(8, "avx512f")
 #undef BDEM_BOND_BATCH_KERNELS
 
 #endif
+
+// A bond law's optional vector path for the common case of a batch (the
+// default: none). A specialisation (e.g. laws/cyclic_damage_bond_lanes.hpp)
+// gives a Table of per-pair constants built once from the pair parameters,
+// and kernel(width, table): a function that, for slots 0 .. n of a batch of
+// bonds b .. b + n (or list[b .. b + n)) with the strains of the
+// kinematics, writes stress_normal, stress_shear and damage and the state
+// of the bonds it evaluates, leaves the slots in `skip` alone, and returns
+// the slots it did not evaluate (bit q: slot q), which the caller passes
+// to the scalar respond(). It must do the scalar operations bit for bit;
+// nullptr when it cannot serve these parameters or this width.
+template <class Law>
+struct BondLawLanes {
+  struct Table {};
+  using Kernel = unsigned (*)(const Table&, const PairIndex* pair, typename Law::State* state,
+                              const Index* list, std::size_t b, std::size_t n, unsigned skip,
+                              BondBatch& t);
+  template <class Params>
+  static Table table(const std::vector<Params>&) {
+    return {};
+  }
+  static Kernel kernel(unsigned, const Table&) { return nullptr; }
+};
 
 struct BondBatchKernels {
   void (*kinematics)(const BondBatchInput&, std::size_t, std::size_t, BondBatch&) = nullptr;

@@ -60,7 +60,20 @@ struct Lanes<2> {
   friend Lanes sqrt(Lanes a) { return {_mm_sqrt_pd(a.v)}; }
   friend Mask positive(Lanes a) { return _mm_cmpgt_pd(a.v, _mm_setzero_pd()); }
   friend Mask less_equal(Lanes a, Lanes b) { return _mm_cmple_pd(a.v, b.v); }
+  friend Mask less(Lanes a, Lanes b) { return _mm_cmplt_pd(a.v, b.v); }
   static int bits(Mask m) { return _mm_movemask_pd(m); }
+  // Indices into a table of at most 8 entries (Slots), and the lanes
+  // table[slot l].
+  struct Slots {
+    int k[2];
+  };
+  template <class F>
+  static Slots slots(F f) {
+    return {{int(f(0)), int(f(1))}};
+  }
+  static Lanes lookup(const double* table, const Slots& s) {
+    return make([&](int l) { return table[s.k[l]]; });
+  }
   friend Lanes abs(Lanes a) { return {_mm_andnot_pd(_mm_set1_pd(-0.0), a.v)}; }
   // |magnitude| with the sign of s (magnitude >= 0), bit for bit.
   friend Lanes with_sign_of(Lanes magnitude, Lanes s) {
@@ -96,7 +109,18 @@ struct Lanes<4> {
   }
   BDEM_AVX friend Lanes select(Mask m, Lanes a, Lanes b) { return {_mm256_blendv_pd(b.v, a.v, m)}; }
   BDEM_AVX friend Mask less_equal(Lanes a, Lanes b) { return _mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ); }
+  BDEM_AVX friend Mask less(Lanes a, Lanes b) { return _mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ); }
   BDEM_AVX static int bits(Mask m) { return _mm256_movemask_pd(m); }
+  struct Slots {
+    int k[4];
+  };
+  template <class F>
+  BDEM_AVX static Slots slots(F f) {
+    return {{int(f(0)), int(f(1)), int(f(2)), int(f(3))}};
+  }
+  BDEM_AVX static Lanes lookup(const double* table, const Slots& s) {
+    return make([&](int l) { return table[s.k[l]]; });
+  }
   BDEM_AVX friend Lanes abs(Lanes a) { return {_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)}; }
   BDEM_AVX friend Lanes with_sign_of(Lanes magnitude, Lanes s) {
     return {_mm256_or_pd(magnitude.v, _mm256_and_pd(_mm256_set1_pd(-0.0), s.v))};
@@ -132,7 +156,24 @@ struct Lanes<8> {
   BDEM_AVX512 friend Mask less_equal(Lanes a, Lanes b) {
     return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ);
   }
+  BDEM_AVX512 friend Mask less(Lanes a, Lanes b) {
+    return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ);
+  }
   BDEM_AVX512 static int bits(Mask m) { return int(m); }
+  // (the indices in a register, built from registers: stored as scalars and
+  // loaded as a vector they would stall store forwarding; one permute from
+  // the table's register, whose 8 entries must be readable; the masked
+  // form, as for sqrt)
+  struct Slots {
+    __m512i v;
+  };
+  template <class F>
+  BDEM_AVX512 static Slots slots(F f) {
+    return {_mm512_set_epi64(f(7), f(6), f(5), f(4), f(3), f(2), f(1), f(0))};
+  }
+  BDEM_AVX512 static Lanes lookup(const double* table, const Slots& s) {
+    return {_mm512_maskz_permutexvar_pd(__mmask8(0xff), s.v, _mm512_loadu_pd(table))};
+  }
   // (AVX-512F has no vandpd on zmm: the sign bit through the integer view)
   BDEM_AVX512 friend Lanes abs(Lanes a) {
     return {_mm512_castsi512_pd(_mm512_and_epi64(_mm512_castpd_si512(a.v),

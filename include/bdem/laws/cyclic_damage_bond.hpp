@@ -258,3 +258,6 @@ public:
 };
 
 }  // namespace bdem
+
+// Its vector path for the common case of the engine's bond batches.
+#include <bdem/laws/cyclic_damage_bond_lanes.hpp>
