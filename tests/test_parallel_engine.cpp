@@ -68,7 +68,8 @@ struct Outcome {
   std::vector<double> bond_damage, bond_normal_force;
 };
 
-Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vector_width = 0) {
+Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vector_width = 0,
+              double strain_rate = 60) {
   set_threads(threads);
   const ConcreteParameters model;
   SimulationSettings<double> ss;
@@ -78,7 +79,7 @@ Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vec
   Sim sim(concrete_particles(sample(), model), make_concrete_table(model), ss);
   sim.create_bonds(model.bonding);
   RigSettings<double> rs;
-  rs.strain_rate = 60;  // fast: the sample cracks within a few thousand steps
+  rs.strain_rate = strain_rate;  // 60 /s: the sample cracks within a few thousand steps
   CompressionRig<Sim> rig(sim, Protocol::monotonic(0.02), rs, model.platen);
   sim.run(steps);
   Outcome o;
@@ -146,6 +147,14 @@ void thread_count_independence() {
   CHECK(same(direct, team));
   CHECK(same(team, again));
   CHECK(same(direct, chosen));
+  // The automatic choice's trial alternates the schemes every 16 steps; with
+  // no bond broken in the trial, the owned pass's ghost copies must be
+  // renewed after each gather round (TeamRoutes), not rebuilt.
+  const std::uint64_t trial = 112;
+  const Outcome slow_direct = crush(1, ForceScheme::direct, trial, 0, 3);
+  const Outcome slow_chosen = crush(2, ForceScheme::automatic, trial, 0, 3);
+  CHECK(slow_direct.broken.empty());
+  CHECK(same(slow_direct, slow_chosen));
 }
 
 // The bond kernel's vector widths (core/bond_batch.hpp) give the same bits

@@ -820,28 +820,25 @@ private:
   // How a bond pass delivers forces (docs/PERFORMANCE.md, section 2):
   //  direct: adds every bond's force and torques to its particles (one thread);
   //  arrays: writes them to the per-bond arrays (the two-pass gather);
-  //  early:  a hand-over bond of the owned pass: as arrays, plus its shear
-  //          displacement, power F_j . v_rel and breakage record; adds the
-  //          sides in [own0, own1) and publishes it;
-  //  owned:  adds the forces of bonds with both particles in [own0, own1);
-  //          a bond with a particle outside is evaluated by another thread
-  //          (or before): awaits it, adds its owned side from the arrays,
-  //          its power and breakage in bond order.
-  enum class BondPass : std::uint8_t { direct, arrays, early, owned };
+  //  owned:  evaluates the bonds (their history, outputs, power, breakage)
+  //          and adds the sides in [own0, own1);
+  //  ghost:  evaluates a thread's copies of other threads' bonds (TeamRoutes)
+  //          and adds only the sides in [own0, own1): no outputs, no books.
+  enum class BondPass : std::uint8_t { direct, arrays, owned, ghost };
   struct Ownership {
     Index own0 = 0, own1 = 0;
-    std::uint64_t tag = 0;  // this step's hand-over stamp
     bool owns(Index p) const { return p >= own0 && p < own1; }
   };
 
-  // Bonds b0 .. b1 (or list[b0 .. b1) when a list is given). The arithmetic
-  // of a bond is the same in every pass (and the same as in the first engine).
+  // Bonds b0 .. b1 (or list[b0 .. b1) when a list is given) of the store
+  // (the simulation's bonds unless told). The arithmetic of a bond is the
+  // same in every pass (and the same as in the first engine).
   template <BondPass Pass>
   BDEM_FLATTEN void bond_block(std::size_t b0, std::size_t b1, S* partial,
                                std::vector<Breakage>& broken, const Index* list = nullptr,
-                               const Ownership& owner = {}) {
+                               const Ownership& owner = {}, Bonds* store = nullptr) {
     auto& P = particles_;
-    auto& B = bonds_;
+    auto& B = store ? *store : bonds_;
     const Vec3<S>* const x = P.position.data();
     const Vec3<S>* const v = P.velocity.data();
     const Vec3<S>* const w = P.spin.data();
@@ -861,20 +858,10 @@ private:
     Vec3<S>* const out_f = bond_force_.data();
     Vec3<S>* const out_ti = bond_torque_i_.data();
     Vec3<S>* const out_tj = bond_torque_j_.data();
-    S* const out_power = bond_power_.data();
-    Vec3<S>* const out_shear = bond_shear_.data();
-    std::uint8_t* const out_failed = bond_failed_.data();
-    Breakage* const out_breakage = bond_breakage_.data();
-    std::uint64_t* const stamp = bond_stamp_.data();
     const S dt = dt_;
     S work = 0;
     S* const strain_normal = strain_normal_.data();
     auto bond_at = [list](std::size_t k) { return list ? std::size_t(list[k]) : k; };
-    // A bond of the owned pass with a particle outside the range.
-    auto handed_over = [&](std::size_t b) {
-      if constexpr (Pass == BondPass::owned) return !(owner.owns(bi[b]) && owner.owns(bj[b]));
-      else return false;
-    };
     // The particle i of the current run of bonds (sorted by i) keeps its
     // force and torque in registers while the run lasts: the same additions
     // in the same order, without a store-to-load chain through memory from
@@ -889,16 +876,6 @@ private:
       torque[run_i] = run_torque;
       run_i = none;
     };
-    // Its owned side, power and breakage, as finish() would have added them.
-    auto hand_in = [&](std::size_t b) {
-      flush_run();
-      await(stamp[b], owner.tag);
-      shear[b] = out_shear[b];
-      add_handed_sides(b, owner);
-      work -= out_power[b];
-      if (out_failed[b]) [[unlikely]]
-        broken.push_back(out_breakage[b]);
-    };
     // After the law: outputs, forces to the particles (or the per-bond
     // arrays), energy sums and the crack record, bond by bond in order.
     auto finish = [&](std::size_t b, const Vec3<S>& relative_velocity, const Vec3<S>& arm_i,
@@ -906,27 +883,40 @@ private:
                       const Vec3<S>& force_j, const Vec3<S>& torque_j, const Vec3<S>& torque_i) {
       const Index i = bi[b], j = bj[b];
       const S l0 = length0[b], area = area_of[b];
-      // (A hand-over bond's shear displacement waits in the arrays for its
-      // owner's sweep, whose kinematics batches still read the old one.)
-      if constexpr (Pass == BondPass::early) out_shear[b] = e.shear * l0;
-      else shear[b] = e.shear * l0;
+      shear[b] = e.shear * l0;
+      if constexpr (Pass == BondPass::ghost) {
+        // (the bond's owner keeps its outputs and books)
+        if (owner.owns(j)) {
+          force[j] += force_j;
+          torque[j] += torque_j;
+        }
+        if (owner.owns(i)) {
+          force[i] -= force_j;
+          torque[i] -= torque_i;
+        }
+        return;
+      }
       // Power into the bond: -F_j . (v_j - v_i) at the contact point.
       const S power = force_j.dot(relative_velocity);
-      if constexpr (Pass == BondPass::arrays || Pass == BondPass::early) {
+      if constexpr (Pass == BondPass::arrays) {
         out_f[b] = force_j;
         out_tj[b] = torque_j;
         out_ti[b] = torque_i;
       } else {
-        if (i != run_i) {
-          flush_run();
-          run_i = i;
-          run_force = force[i];
-          run_torque = torque[i];
+        if (Pass == BondPass::direct || owner.owns(j)) {
+          force[j] += force_j;
+          torque[j] += torque_j;
         }
-        force[j] += force_j;
-        run_force -= force_j;
-        torque[j] += torque_j;
-        run_torque -= torque_i;
+        if (Pass == BondPass::direct || owner.owns(i)) {
+          if (i != run_i) {
+            flush_run();
+            run_i = i;
+            run_force = force[i];
+            run_torque = torque[i];
+          }
+          run_force -= force_j;
+          run_torque -= torque_i;
+        }
       }
       work -= power;
       normal_force[b] = stress_normal * area;
@@ -935,18 +925,8 @@ private:
       const bool failed = failure != BondFailure::none;
       if (failed) [[unlikely]]
         broken.push_back({b, failure, x[i] + arm_i, e.normal, e.shear.norm()});
-      if constexpr (Pass == BondPass::early) {
-        // What the owners' sweeps take: power, breakage, then the stamp.
-        out_power[b] = power;
-        out_failed[b] = failed;
-        if (failed) [[unlikely]]
-          out_breakage[b] = broken.back();
-        add_handed_sides(b, owner);
-        publish(stamp[b], owner.tag);
-      }
     };
     auto one = [&](std::size_t b) {
-      if (handed_over(b)) return hand_in(b);
       const Index i = bi[b], j = bj[b];
       const PairFrame<S> f = pair_frame(x[i], x[j], v[i], v[j], w[i], w[j], branch[b]);
       Vec3<S> u = shear[b];
@@ -975,14 +955,8 @@ private:
         while (k < b1) {
           const std::size_t n = std::min(BondBatch::size, b1 - k);
           batch_kernels_.kinematics(in, k, n, t);
-          unsigned skip = 0;  // hand-over bonds (their lanes are not used)
-          if constexpr (Pass == BondPass::owned)
-            for (std::size_t q = 0; q < n; ++q)
-              if (handed_over(bond_at(k + q))) skip |= 1u << q;
-          const unsigned all = (1u << n) - 1;
           const unsigned by_law =
-              law_lanes_ ? law_lanes_(law_lanes_table_, pair, state, list, k, n, skip, t)
-                         : all & ~skip;
+              law_lanes_ ? law_lanes_(law_lanes_table_, pair, state, list, k, n, t) : (1u << n) - 1;
           for (std::size_t q = 0; q < n; ++q) {
             failure[q] = BondFailure::none;
             if (!(by_law & (1u << q))) continue;
@@ -1001,10 +975,6 @@ private:
           batch_kernels_.forces(t, n);
           for (std::size_t q = 0; q < n; ++q) {
             const std::size_t c = bond_at(k + q);
-            if (skip & (1u << q)) {
-              hand_in(c);
-              continue;
-            }
             const BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
             finish(c, column(t.relative_velocity, q), column(t.arm_i, q), e, t.stress_normal[q],
                    t.damage[q], failure[q], column(t.force, q), column(t.torque_j, q),
@@ -1018,29 +988,6 @@ private:
     flush_run();
     partial[0] = S(0);
     partial[1] = work;
-  }
-
-  // Adds the sides in [own0, own1) of a hand-over bond from the arrays, as
-  // the scatter of finish() would have.
-  void add_handed_sides(std::size_t b, const Ownership& owner) {
-    Vec3<S>* const force = particles_.force.data();
-    Vec3<S>* const torque = particles_.torque.data();
-    const Index i = bonds_.i[b], j = bonds_.j[b];
-    if (owner.owns(j)) {
-      force[j] += bond_force_[b];
-      torque[j] += bond_torque_j_[b];
-    }
-    if (owner.owns(i)) {
-      force[i] -= bond_force_[b];
-      torque[i] -= bond_torque_i_[b];
-    }
-  }
-  // The same for bonds another thread evaluates, once each is published.
-  void hand_in_bonds(const Index* list, std::size_t count, const Ownership& owner) {
-    for (std::size_t k = 0; k < count; ++k) {
-      await(bond_stamp_[list[k]], owner.tag);
-      add_handed_sides(list[k], owner);
-    }
   }
 
   // Records the broken bonds (bond order), frees their contact candidates.
@@ -1316,26 +1263,25 @@ private:
   }
 
   // The owned pass (ForceScheme::owned): thread t owns the particles of its
-  // run of particle blocks and adds every force on them in bond order, so
-  // each particle sees the additions of the one-thread scatter in the same
-  // order, without per-bond arrays for most bonds and without a barrier
-  // between the bonds and their hand-over. A bond of t's blocks with a
-  // particle t does not own is a hand-over bond:
-  //  * its other owner is one later thread u (the usual case: the bonds
-  //    across the boundary of two runs): u evaluates it first, in bond
-  //    order, adding u's side at once (all of u's earlier contributions
-  //    come from earlier blocks, so the order holds) and publishing the
-  //    rest; t takes its side, power and breakage when its sweep reaches it;
-  //  * otherwise t evaluates it before its sweep (`handover`) and its other
-  //    owners take their sides from `early` (bonds of earlier threads'
-  //    blocks, before their own sweep) or `after` (later blocks, after it).
-  // A thread never waits before it has evaluated its own share of
-  // hand-over bonds, so no cycle of waits can form.
+  // run of particle blocks and adds every force on them itself, in bond
+  // order, so each particle sees the additions of the one-thread scatter in
+  // the same order, without per-bond arrays and without any wait inside the
+  // force pass. t evaluates the bonds of its blocks (their history, outputs,
+  // power and breakage: it is their owner) and adds the sides it owns. A
+  // bond of another thread's blocks with a particle of t's is evaluated by t
+  // too, as a ghost: on t's own copy of its geometry, shear displacement and
+  // law state (`ghosts_before` / `ghosts_after`, the bonds before and after
+  // t's blocks), adding t's sides only. The copy's history stays the
+  // owner's bit for bit (the same operations on the same particle states),
+  // so no thread reads what another writes in the pass but the particle
+  // states of the step before (like the halo of a domain decomposition).
+  // The copies are taken when the routes are built and renewed after any
+  // step that did not advance them (another scheme, bonds edited or broken).
   struct TeamRoutes {
     std::size_t particles[2] = {0, 0};
     std::size_t bonds[2] = {0, 0};  // t's bond rows
-    std::vector<Index> handover, early, after;
-    std::vector<std::uint8_t> early_evaluate;  // early[k]: evaluate here (1) or take (0)
+    std::vector<Index> before, after;  // rows of other threads' bonds t ghosts, in order
+    Bonds ghosts_before, ghosts_after;
   };
   void route_bonds(std::size_t threads) {
     const std::size_t n = particles_.size(), nb = bonds_.size();
@@ -1346,7 +1292,14 @@ private:
               team_routes_[t].bonds[0] == std::min(nb, share.bond_blocks[0] * reduction_block) &&
               team_routes_[t].bonds[1] == std::min(nb, share.bond_blocks[1] * reduction_block);
     }
-    if (valid) return;
+    if (valid) {
+      if (ghosts_current_at_ != step_)
+        for (TeamRoutes& r : team_routes_) {
+          r.ghosts_before.copy_history(bonds_, r.before);
+          r.ghosts_after.copy_history(bonds_, r.after);
+        }
+      return;
+    }
     team_routes_.assign(threads, TeamRoutes{});
     for (std::size_t t = 0; t < threads; ++t) {
       TeamRoutes& r = team_routes_[t];
@@ -1363,28 +1316,19 @@ private:
     };
     for (std::size_t t = 0; t < threads; ++t)
       for (std::size_t b = team_routes_[t].bonds[0]; b < team_routes_[t].bonds[1]; ++b) {
-        const std::size_t oi = owner_of(bonds_.i[b]), oj = owner_of(bonds_.j[b]);
-        if (oi == t && oj == t) continue;
-        const std::size_t u = oi == t ? oj : oi;  // a foreign owner
-        const bool one_later = u > t && (oi == t || oj == t || oi == oj);
-        if (one_later) {
-          team_routes_[u].early.push_back(Index(b));
-          team_routes_[u].early_evaluate.push_back(1);
-          continue;
-        }
-        team_routes_[t].handover.push_back(Index(b));
-        auto route_to = [&](std::size_t o) {
+        auto ghost_for = [&](std::size_t o) {
+          if (o == t) return;
           TeamRoutes& r = team_routes_[o];
-          if (b < r.bonds[0]) {
-            r.early.push_back(Index(b));
-            r.early_evaluate.push_back(0);
-          } else {
-            r.after.push_back(Index(b));
-          }
+          (b < r.bonds[0] ? r.before : r.after).push_back(Index(b));
         };
-        if (oi != t) route_to(oi);
-        if (oj != t && oj != oi) route_to(oj);
+        const std::size_t oi = owner_of(bonds_.i[b]), oj = owner_of(bonds_.j[b]);
+        ghost_for(oi);
+        if (oj != oi) ghost_for(oj);
       }
+    for (TeamRoutes& r : team_routes_) {
+      r.ghosts_before = bonds_.rows(r.before);
+      r.ghosts_after = bonds_.rows(r.after);
+    }
     team_routes_valid_ = true;
   }
 
@@ -1443,18 +1387,12 @@ private:
     bond_force_.resize(nb);
     bond_torque_i_.resize(nb);
     bond_torque_j_.resize(nb);
-    bond_power_.resize(nb);
-    bond_failed_.resize(nb);
-    bond_breakage_.resize(nb);
-    bond_stamp_.resize(nb);
-    bond_shear_.resize(nb);
     contact_force_.resize(contacts_.size());
     contact_torque_i_.resize(contacts_.size());
     contact_torque_j_.resize(contacts_.size());
     contact_energy_.resize(2 * contacts_.size());
     if (team_broken_.size() < std::size_t(threads)) team_broken_.resize(std::size_t(threads));
     for (auto& list : team_broken_) list.clear();
-    if (team_handed_.size() < std::size_t(threads)) team_handed_.resize(std::size_t(threads));
     const std::size_t particle_blocks = block_count(n);
     const std::size_t contact_blocks = block_count(active_.size());
     integrator_partial_.resize(4 * particle_blocks);
@@ -1470,34 +1408,25 @@ private:
     };
     // The owned pass of thread t (see TeamRoutes).
     auto owned_bonds_and_contacts = [&](std::size_t t, std::vector<Breakage>& broken) {
-      const TeamRoutes& r = team_routes_[t];
+      TeamRoutes& r = team_routes_[t];
       const TeamShare& mine = team_share_[t];
-      const Ownership own{Index(r.particles[0]), Index(r.particles[1]), step_ + 1};
+      const Ownership own{Index(r.particles[0]), Index(r.particles[1])};
       for (std::size_t p = r.particles[0]; p < r.particles[1]; ++p) {
         particles_.force[p].setZero();
         particles_.torque[p].setZero();
       }
-      std::vector<Breakage>& scratch = team_handed_[t];  // (the sweeps record them in order)
-      scratch.clear();
       S unused[2];
-      const Ownership nobody{0, 0, own.tag};  // (the owners add their sides)
-      bond_block<BondPass::early>(0, r.handover.size(), unused, scratch, r.handover.data(), nobody);
-      for (std::size_t k = 0; k < r.early.size();) {
-        std::size_t e = k;
-        while (e < r.early.size() && r.early_evaluate[e] == r.early_evaluate[k]) ++e;
-        if (r.early_evaluate[k])
-          bond_block<BondPass::early>(k, e, unused, scratch, r.early.data(), own);
-        else
-          hand_in_bonds(r.early.data() + k, e - k, own);
-        k = e;
-      }
+      std::vector<Breakage> none;  // (a ghost records nothing)
+      bond_block<BondPass::ghost>(0, r.ghosts_before.size(), unused, none, nullptr, own,
+                                  &r.ghosts_before);
       for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k)
         contact_block<false>(active_.data(), k * reduction_block,
                              std::min(active_.size(), (k + 1) * reduction_block));
       for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k)
         bond_block<BondPass::owned>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
                                     &bond_partial_[2 * k], broken, nullptr, own);
-      hand_in_bonds(r.after.data(), r.after.size(), own);
+      bond_block<BondPass::ghost>(0, r.ghosts_after.size(), unused, none, nullptr, own,
+                                  &r.ghosts_after);
     };
     auto contacts = [&](std::size_t k) {
       contact_block<false>(active_.data(), k * reduction_block,
@@ -1595,6 +1524,7 @@ private:
       }
 #endif
     }
+    if (owned_pass) ghosts_current_at_ = step_ + 1;  // (the step the ghosts are ready for)
     StepReport<S> report;
     if constexpr (integrator_has_blocks)
       report = IntegratorType::reduce(integrator_partial_.data(), particle_blocks);
@@ -1640,23 +1570,18 @@ private:
   std::uint32_t scheme_trial_step_ = 0;
   std::vector<double> scheme_trial_seconds_[2];
   std::chrono::steady_clock::time_point scheme_round_start_{};
-  std::vector<std::vector<Breakage>> team_handed_;
   std::vector<S> bond_partial_, contact_energy_, integrator_partial_, strain_normal_;
   mutable bool bond_energy_stale_ = false;
   std::vector<Index> previous_active_, freed_;
   // Gather path: per-interaction results and incidence lists.
   Vec3Column<S> bond_force_, bond_torque_i_, bond_torque_j_;
-  std::vector<S> bond_power_;
-  Vec3Column<S> bond_shear_;
-  std::vector<std::uint8_t> bond_failed_;
-  std::vector<Breakage> bond_breakage_;
-  std::vector<std::uint64_t> bond_stamp_;  // hand-over stamps (core/parallel.hpp)
   Vec3Column<S> contact_force_, contact_torque_i_, contact_torque_j_;
   std::vector<Index> bond_offsets_, bond_entries_, contact_offsets_, contact_entries_;
   std::vector<Index> active_, fill_;
   std::vector<PairIndex> contact_pair_;
   bool bond_incidence_valid_ = false, contact_lists_valid_ = false, contact_incidence_valid_ = false;
   bool team_routes_valid_ = false;
+  std::uint64_t ghosts_current_at_ = std::numeric_limits<std::uint64_t>::max();  // (TeamRoutes)
   std::vector<Boundary> boundaries_;
   std::vector<std::pair<std::uint64_t, std::function<void(const Simulation&)>>> observers_;
   mutable EnergyLedger<S> energy_;

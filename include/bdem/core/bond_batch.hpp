@@ -148,16 +148,14 @@ BDEM_BOND_BATCH_KERNELS(8, "avx512f")
 // and kernel(width, table): a function that, for slots 0 .. n of a batch of
 // bonds b .. b + n (or list[b .. b + n)) with the strains of the
 // kinematics, writes stress_normal, stress_shear and damage and the state
-// of the bonds it evaluates, leaves the slots in `skip` alone, and returns
-// the slots it did not evaluate (bit q: slot q), which the caller passes
-// to the scalar respond(). It must do the scalar operations bit for bit;
+// of the bonds it evaluates, and returns the slots it did not evaluate
+// (bit q: slot q), which the caller passes to the scalar respond(). It must do the scalar operations bit for bit;
 // nullptr when it cannot serve these parameters or this width.
 template <class Law>
 struct BondLawLanes {
   struct Table {};
   using Kernel = unsigned (*)(const Table&, const PairIndex* pair, typename Law::State* state,
-                              const Index* list, std::size_t b, std::size_t n, unsigned skip,
-                              BondBatch& t);
+                              const Index* list, std::size_t b, std::size_t n, BondBatch& t);
   template <class Params>
   static Table table(const std::vector<Params>&) {
     return {};

@@ -125,6 +125,28 @@ public:
     if (!sorted) permute_rows(rows);
   }
 
+  // A store of the given rows (in that order): geometry, history, outputs.
+  BondStore rows(const std::vector<Index>& r) const {
+    BondStore out;
+    auto take = [&](auto& to, const auto& from) {
+      to.resize(r.size());
+      for (std::size_t k = 0; k < r.size(); ++k) to[k] = from[r[k]];
+    };
+    take(out.id, id); take(out.i, i); take(out.j, j); take(out.pair, pair);
+    take(out.length0, length0); take(out.area, area); take(out.branch_i, branch_i);
+    take(out.shear_displacement, shear_displacement); take(out.state, state);
+    take(out.normal_force, normal_force); take(out.damage, damage);
+    out.created_ = created_;
+    return out;
+  }
+  // Row k takes the history (shear displacement, law state) of from's row r[k].
+  void copy_history(const BondStore& from, const std::vector<Index>& r) {
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      shear_displacement[k] = from.shear_displacement[r[k]];
+      state[k] = from.state[r[k]];
+    }
+  }
+
   // Renames particle indices after a particle permutation (new k = old order[k]).
   void renumber(const std::vector<Index>& order) {
     std::vector<Index> new_index(order.size());

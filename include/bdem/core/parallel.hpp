@@ -14,15 +14,10 @@
 // fork/join and barrier costs are microseconds, far more when the cores are
 // shared and a team member is descheduled). A one-thread run (OMP_NUM_THREADS=1
 // or --threads 1) never enters the OpenMP runtime in the hot loops.
-#include <atomic>
 #include <cstddef>
-#include <cstdint>
 
 #ifdef _OPENMP
 #include <omp.h>
-#endif
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
 #endif
 
 namespace bdem {
@@ -67,22 +62,6 @@ inline void for_blocks(std::size_t n, int threads, F&& f, std::size_t block = re
   for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(blocks); ++k) {
     const std::size_t kk = std::size_t(k);
     f(kk, kk * block, kk + 1 == blocks ? n : (kk + 1) * block);
-  }
-}
-
-// Hand-over of one item between two threads of a team without a barrier:
-// the producer writes the item's results, then publish(stamp, tag); the
-// consumer calls await(stamp, tag) before reading them. `tag` must differ
-// from any value the stamp held before (the engine uses step number + 1).
-inline void publish(std::uint64_t& stamp, std::uint64_t tag) {
-  std::atomic_ref<std::uint64_t>(stamp).store(tag, std::memory_order_release);
-}
-inline void await(std::uint64_t& stamp, std::uint64_t tag) {
-  std::atomic_ref<std::uint64_t> s(stamp);
-  while (s.load(std::memory_order_acquire) != tag) {
-#if defined(__x86_64__) || defined(__i386__)
-    _mm_pause();
-#endif
   }
 }
 

@@ -38,7 +38,7 @@ struct BondLawLanes<CyclicDamageBond<double>> {
     bool usable = false;
   };
   using Kernel = unsigned (*)(const Table&, const PairIndex* pair, State* state, const Index* list,
-                              std::size_t b, std::size_t n, unsigned skip, BondBatch& t);
+                              std::size_t b, std::size_t n, BondBatch& t);
 
   static Table table(const std::vector<Law::Params>& params) {
     Table t;
@@ -72,7 +72,7 @@ inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<dou
                                          const PairIndex* pair,
                                          CyclicDamageBond<double>::State* state,
                                          const Index* list, std::size_t b, std::size_t n,
-                                         unsigned skip, BondBatch& t) {
+                                         BondBatch& t) {
   using State = CyclicDamageBond<double>::State;
   constexpr int W = L::width;
   unsigned scalar = 0;
@@ -120,7 +120,7 @@ inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<dou
     (one - xi * (one - D_c)).store(&t.damage[q]);
     // The kappa of the lanes evaluated here, grown on the elastic side or
     // unchanged (written either way: no branch on a near-random pattern).
-    const unsigned mine = valid & ~fallback & ~(skip >> q);
+    const unsigned mine = valid & ~fallback;
     alignas(64) double kt[W], kc[W];
     select(tension, select(less(kappa_t, et), et, kappa_t), kappa_t).store(kt);
     select(tension, kappa_c, select(less(kappa_c, ec), ec, kappa_c)).store(kc);
@@ -131,7 +131,7 @@ inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<dou
       }
     scalar |= (fallback & valid) << q;
   }
-  return scalar & ~skip;
+  return scalar;
 }
 #pragma GCC diagnostic pop
 
@@ -140,8 +140,8 @@ inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<dou
   inline unsigned cyclic_damage_bond_lanes_##W(                                                   \
       const BondLawLanes<CyclicDamageBond<double>>::Table& tab, const PairIndex* pair,            \
       CyclicDamageBond<double>::State* state, const Index* list, std::size_t b, std::size_t n,    \
-      unsigned skip, BondBatch& t) {                                                              \
-    return cyclic_damage_bond_lanes<Lanes<W>>(tab, pair, state, list, b, n, skip, t);             \
+      BondBatch& t) {                                                                             \
+    return cyclic_damage_bond_lanes<Lanes<W>>(tab, pair, state, list, b, n, t);                   \
   }
 BDEM_CYCLIC_DAMAGE_LANES(2, "sse2")
 #if defined(BDEM_HAS_WIDE_LANES)
