@@ -81,11 +81,16 @@ inline void bond_batch_kinematics(const BondBatchInput& in, std::size_t b, std::
       pair[l] = {&in.x[i], &in.x[j], &in.v[i], &in.v[j], &in.w[i], &in.w[j], in.branch[c]};
     }
     auto bond = [&](int l) { return bond_of[l]; };
+    // (W consecutive bonds: vector loads of their rows)
+    const bool rows = !in.list && q + W <= n;
     L u[3];
-    for (int k = 0; k < 3; ++k) u[k] = L::make([&](int l) { return in.shear[bond(l)][k]; });
+    if (rows) L::load3(in.shear[b + q].data(), u);
+    else
+      for (int k = 0; k < 3; ++k) u[k] = L::make([&](int l) { return in.shear[bond(l)][k]; });
     PairFrameLanes<L> f;
     pair_kinematics_lanes<L>(pair, in.dt, u, f);
-    const L l0 = L::make([&](int l) { return in.length0[bond(l)]; });
+    const L l0 = rows ? L::load(in.length0 + b + q)
+                      : L::make([&](int l) { return in.length0[bond(l)]; });
     f.distance.store(&out.distance[q]);
     ((f.distance - l0) / l0).store(&out.strain_normal[q]);
     for (int k = 0; k < 3; ++k) {

@@ -52,6 +52,10 @@ struct Lanes<2> {
   }
   static Lanes broadcast(double a) { return {_mm_set1_pd(a)}; }
   static Lanes load(const double* p) { return {_mm_loadu_pd(p)}; }
+  // Components k = 0, 1, 2 of W consecutive 3-vectors at p (x0 y0 z0 x1 ...).
+  static void load3(const double* p, Lanes (&c)[3]) {
+    for (int k = 0; k < 3; ++k) c[k] = make([&](int l) { return p[3 * l + k]; });
+  }
   void store(double* p) const { _mm_storeu_pd(p, v); }
   friend Lanes operator+(Lanes a, Lanes b) { return {_mm_add_pd(a.v, b.v)}; }
   friend Lanes operator-(Lanes a, Lanes b) { return {_mm_sub_pd(a.v, b.v)}; }
@@ -98,6 +102,9 @@ struct Lanes<4> {
   }
   BDEM_AVX static Lanes broadcast(double a) { return {_mm256_set1_pd(a)}; }
   BDEM_AVX static Lanes load(const double* p) { return {_mm256_loadu_pd(p)}; }
+  BDEM_AVX static void load3(const double* p, Lanes (&c)[3]) {
+    for (int k = 0; k < 3; ++k) c[k] = make([&](int l) { return p[3 * l + k]; });
+  }
   BDEM_AVX void store(double* p) const { _mm256_storeu_pd(p, v); }
   BDEM_AVX friend Lanes operator+(Lanes a, Lanes b) { return {_mm256_add_pd(a.v, b.v)}; }
   BDEM_AVX friend Lanes operator-(Lanes a, Lanes b) { return {_mm256_sub_pd(a.v, b.v)}; }
@@ -140,6 +147,24 @@ struct Lanes<8> {
   }
   BDEM_AVX512 static Lanes broadcast(double a) { return {_mm512_set1_pd(a)}; }
   BDEM_AVX512 static Lanes load(const double* p) { return {_mm512_loadu_pd(p)}; }
+  // Three loads and two two-source permutes per component, instead of 8
+  // scalar loads and 7 inserts.
+  BDEM_AVX512 static void load3(const double* p, Lanes (&c)[3]) {
+    const __m512d r0 = _mm512_loadu_pd(p), r1 = _mm512_loadu_pd(p + 8),
+                  r2 = _mm512_loadu_pd(p + 16);
+    for (int k = 0; k < 3; ++k) {
+      // Component k of vector l sits at 3 l + k of the 24: from r0 / r1
+      // first (indices 0 .. 15), then the rest from r2 (8 + position).
+      alignas(64) std::int64_t first[8], second[8];
+      for (int l = 0; l < 8; ++l) {
+        const int at = 3 * l + k;
+        first[l] = at < 16 ? at : 0;
+        second[l] = at < 16 ? l : 8 + (at - 16);
+      }
+      const __m512d t = _mm512_permutex2var_pd(r0, _mm512_load_si512(first), r1);
+      c[k].v = _mm512_permutex2var_pd(t, _mm512_load_si512(second), r2);
+    }
+  }
   BDEM_AVX512 void store(double* p) const { _mm512_storeu_pd(p, v); }
   BDEM_AVX512 friend Lanes operator+(Lanes a, Lanes b) { return {_mm512_add_pd(a.v, b.v)}; }
   BDEM_AVX512 friend Lanes operator-(Lanes a, Lanes b) { return {_mm512_sub_pd(a.v, b.v)}; }
