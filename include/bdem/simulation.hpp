@@ -876,14 +876,17 @@ private:
       torque[run_i] = run_torque;
       run_i = none;
     };
-    // After the law: outputs, forces to the particles (or the per-bond
-    // arrays), energy sums and the crack record, bond by bond in order.
-    auto finish = [&](std::size_t b, const Vec3<S>& relative_velocity, const Vec3<S>& arm_i,
-                      const BondStrain<S>& e, S stress_normal, S bond_damage, BondFailure failure,
-                      const Vec3<S>& force_j, const Vec3<S>& torque_j, const Vec3<S>& torque_i) {
+    // After the law: outputs (computed by the caller: the new shear
+    // displacement, the power -F_j . (v_j - v_i) at the contact point, the
+    // normal force), forces to the particles (or the per-bond arrays),
+    // energy sums and the crack record (made by `breakage` when the bond
+    // failed), bond by bond in order.
+    auto finish = [&](std::size_t b, const Vec3<S>& shear_displacement, S power, S bond_normal_force,
+                      S bond_damage, S bond_strain_normal, BondFailure failure,
+                      const Vec3<S>& force_j, const Vec3<S>& torque_j, const Vec3<S>& torque_i,
+                      auto&& breakage) {
       const Index i = bi[b], j = bj[b];
-      const S l0 = length0[b], area = area_of[b];
-      shear[b] = e.shear * l0;
+      shear[b] = shear_displacement;
       if constexpr (Pass == BondPass::ghost) {
         // (the bond's owner keeps its outputs and books)
         if (owner.owns(j)) {
@@ -896,8 +899,6 @@ private:
         }
         return;
       }
-      // Power into the bond: -F_j . (v_j - v_i) at the contact point.
-      const S power = force_j.dot(relative_velocity);
       if constexpr (Pass == BondPass::arrays) {
         out_f[b] = force_j;
         out_tj[b] = torque_j;
@@ -919,12 +920,11 @@ private:
         }
       }
       work -= power;
-      normal_force[b] = stress_normal * area;
+      normal_force[b] = bond_normal_force;
       damage[b] = bond_damage;
-      strain_normal[b] = e.normal;
-      const bool failed = failure != BondFailure::none;
-      if (failed) [[unlikely]]
-        broken.push_back({b, failure, x[i] + arm_i, e.normal, e.shear.norm()});
+      strain_normal[b] = bond_strain_normal;
+      if (failure != BondFailure::none) [[unlikely]]
+        broken.push_back(breakage());
     };
     auto one = [&](std::size_t b) {
       const Index i = bi[b], j = bj[b];
@@ -934,9 +934,12 @@ private:
       const S l0 = length0[b];
       BondStrain<S> e{(f.distance - l0) / l0, u / l0};
       const BondStress<S> s = BondLawType::respond(params_of[pair[b]], state[b], e);
-      const Vec3<S> force_j = -area_of[b] * (s.normal * f.normal + s.shear);
-      finish(b, f.relative_velocity, f.arm_i, e, s.normal, s.damage, s.failure, force_j,
-             f.arm_j.cross(force_j), f.arm_i.cross(force_j));
+      const S area = area_of[b];
+      const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
+      finish(b, e.shear * l0, force_j.dot(f.relative_velocity), s.normal * area, s.damage, e.normal,
+             s.failure, force_j, f.arm_j.cross(force_j), f.arm_i.cross(force_j), [&] {
+               return Breakage{b, s.failure, x[i] + f.arm_i, e.normal, e.shear.norm()};
+             });
     };
     std::size_t k = b0;
     if constexpr (std::is_same_v<S, double>) {
@@ -971,14 +974,19 @@ private:
               t.stress_shear[d][q] = st.shear[d];
             }
           }
-          for (std::size_t q = 0; q < n; ++q) t.minus_area[q] = -area_of[bond_at(k + q)];
+          for (std::size_t q = 0; q < n; ++q) {
+            t.area[q] = area_of[bond_at(k + q)];
+            t.minus_area[q] = -t.area[q];
+          }
           batch_kernels_.forces(t, n);
           for (std::size_t q = 0; q < n; ++q) {
             const std::size_t c = bond_at(k + q);
-            const BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
-            finish(c, column(t.relative_velocity, q), column(t.arm_i, q), e, t.stress_normal[q],
-                   t.damage[q], failure[q], column(t.force, q), column(t.torque_j, q),
-                   column(t.torque_i, q));
+            finish(c, column(t.shear_displacement, q), t.power[q], t.normal_force[q], t.damage[q],
+                   t.strain_normal[q], failure[q], column(t.force, q), column(t.torque_j, q),
+                   column(t.torque_i, q), [&] {
+                     return Breakage{c, failure[q], x[bi[c]] + column(t.arm_i, q), t.strain_normal[q],
+                                     column(t.strain_shear, q).norm()};
+                   });
           }
           k += n;
         }

@@ -35,15 +35,22 @@ struct BondBatch {
   alignas(64) double relative_velocity[3][size];
   alignas(64) double strain_normal[size];
   alignas(64) double strain_shear[3][size];  // the law may return it (slip)
+  alignas(64) double length0[size];
   // Set by the caller from the laws: stress, output damage and -area.
   alignas(64) double stress_normal[size];
   alignas(64) double stress_shear[3][size];
   alignas(64) double damage[size];
+  alignas(64) double area[size];
   alignas(64) double minus_area[size];
-  // Force on j (-area (sigma_n n + tau)) and the torques arm x force.
+  // Force on j (-area (sigma_n n + tau)) and the torques arm x force; the
+  // outputs: new shear displacement (strain L0), power F_j . v_rel (as
+  // Eigen's dot), normal force sigma_n area.
   alignas(64) double force[3][size];
   alignas(64) double torque_i[3][size];
   alignas(64) double torque_j[3][size];
+  alignas(64) double shear_displacement[3][size];
+  alignas(64) double power[size];
+  alignas(64) double normal_force[size];
 };
 
 // The bond arrays the kinematics reads.
@@ -92,6 +99,7 @@ inline void bond_batch_kinematics(const BondBatchInput& in, std::size_t b, std::
     const L l0 = rows ? L::load(in.length0 + b + q)
                       : L::make([&](int l) { return in.length0[bond(l)]; });
     f.distance.store(&out.distance[q]);
+    l0.store(&out.length0[q]);
     ((f.distance - l0) / l0).store(&out.strain_normal[q]);
     for (int k = 0; k < 3; ++k) {
       f.normal[k].store(&out.normal[k][q]);
@@ -122,6 +130,12 @@ inline void bond_batch_forces(BondBatch& out, std::size_t n) {
       (aj[k1] * fc[k2] - aj[k2] * fc[k1]).store(&out.torque_j[k][q]);
       (ai[k1] * fc[k2] - ai[k2] * fc[k1]).store(&out.torque_i[k][q]);
     }
+    const L l0 = L::load(&out.length0[q]);
+    for (int k = 0; k < 3; ++k) (L::load(&out.strain_shear[k][q]) * l0).store(&out.shear_displacement[k][q]);
+    L rv[3];
+    for (int k = 0; k < 3; ++k) rv[k] = L::load(&out.relative_velocity[k][q]);
+    ((fc[0] * rv[0] + fc[1] * rv[1]) + fc[2] * rv[2]).store(&out.power[q]);
+    (sn * L::load(&out.area[q])).store(&out.normal_force[q]);
   }
 }
 
