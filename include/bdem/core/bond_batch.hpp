@@ -85,7 +85,7 @@ inline void bond_batch_kinematics(const BondBatchInput& in, std::size_t b, std::
       const std::size_t c = in.list ? std::size_t(in.list[k]) : k;
       const Index i = in.i[c], j = in.j[c];
       bond_of[l] = c;
-      pair[l] = {&in.x[i], &in.x[j], &in.v[i], &in.v[j], &in.w[i], &in.w[j], in.branch[c]};
+      pair[l] = {&in.x[i], &in.x[j], &in.v[i], &in.v[j], &in.w[i], &in.w[j]};
     }
     auto bond = [&](int l) { return bond_of[l]; };
     // (W consecutive bonds: vector loads of their rows)
@@ -94,8 +94,10 @@ inline void bond_batch_kinematics(const BondBatchInput& in, std::size_t b, std::
     if (rows) L::load3(in.shear[b + q].data(), u);
     else
       for (int k = 0; k < 3; ++k) u[k] = L::make([&](int l) { return in.shear[bond(l)][k]; });
+    const L fraction_i = rows ? L::load(in.branch + b + q)
+                              : L::make([&](int l) { return in.branch[bond(l)]; });
     PairFrameLanes<L> f;
-    pair_kinematics_lanes<L>(pair, in.dt, u, f);
+    pair_kinematics_lanes<L>(pair, fraction_i, in.dt, u, f);
     const L l0 = rows ? L::load(in.length0 + b + q)
                       : L::make([&](int l) { return in.length0[bond(l)]; });
     f.distance.store(&out.distance[q]);

@@ -75,6 +75,10 @@ struct Lanes<2> {
   static Slots slots(F f) {
     return {{int(f(0)), int(f(1))}};
   }
+  // The slots of W consecutive 16-bit indices.
+  static Slots slots_of(const std::uint16_t* p) {
+    return slots([&](int l) { return p[l]; });
+  }
   static Lanes lookup(const double* table, const Slots& s) {
     return make([&](int l) { return table[s.k[l]]; });
   }
@@ -124,6 +128,9 @@ struct Lanes<4> {
   template <class F>
   BDEM_AVX static Slots slots(F f) {
     return {{int(f(0)), int(f(1)), int(f(2)), int(f(3))}};
+  }
+  BDEM_AVX static Slots slots_of(const std::uint16_t* p) {
+    return slots([&](int l) { return p[l]; });
   }
   BDEM_AVX static Lanes lookup(const double* table, const Slots& s) {
     return make([&](int l) { return table[s.k[l]]; });
@@ -195,6 +202,10 @@ struct Lanes<8> {
   template <class F>
   BDEM_AVX512 static Slots slots(F f) {
     return {_mm512_set_epi64(f(7), f(6), f(5), f(4), f(3), f(2), f(1), f(0))};
+  }
+  BDEM_AVX512 static Slots slots_of(const std::uint16_t* p) {
+    return {_mm512_maskz_cvtepu16_epi64(__mmask8(0xff),
+                                        _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)))};
   }
   BDEM_AVX512 static Lanes lookup(const double* table, const Slots& s) {
     return {_mm512_maskz_permutexvar_pd(__mmask8(0xff), s.v, _mm512_loadu_pd(table))};

@@ -104,7 +104,6 @@ struct PairInput {
   const Vec3<double>* vj;
   const Vec3<double>* wi;
   const Vec3<double>* wj;
-  double fraction_i;
 };
 
 // The Lanes templates are only ever inlined into the kernels of their own
@@ -124,8 +123,8 @@ struct PairFrameLanes {
 // (Results by reference: returning 32- or 64-byte vectors from a function
 // compiled for the default target would change the ABI.)
 template <class L>
-inline void pair_kinematics_lanes(const PairInput (&in)[L::width], double dt, L (&u)[3],
-                                  PairFrameLanes<L>& f) {
+inline void pair_kinematics_lanes(const PairInput (&in)[L::width], const L& fi, double dt,
+                                  L (&u)[3], PairFrameLanes<L>& f) {
   auto load = [&](const Vec3<double>* PairInput::*field, int k) {
     return L::make([&](int l) { return (*(in[l].*field))[k]; });
   };
@@ -134,7 +133,6 @@ inline void pair_kinematics_lanes(const PairInput (&in)[L::width], double dt, L 
   const L dist = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   f.distance = dist;
   for (int k = 0; k < 3; ++k) f.normal[k] = d[k] / dist;
-  const L fi = L::make([&](int l) { return in[l].fraction_i; });
   const L fj = fi - L::broadcast(1.0);
   L ai[3], aj[3], wi[3], wj[3];
   for (int k = 0; k < 3; ++k) {

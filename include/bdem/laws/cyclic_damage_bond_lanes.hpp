@@ -82,7 +82,9 @@ inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<dou
       const std::size_t k = b + std::min(q + std::size_t(l), n - 1);
       c[l] = list ? std::size_t(list[k]) : k;
     }
-    const typename L::Slots pi = L::slots([&](int l) { return std::int64_t(pair[c[l]]); });
+    const typename L::Slots pi = !list && q + W <= n
+                                     ? L::slots_of(pair + b + q)
+                                     : L::slots([&](int l) { return std::int64_t(pair[c[l]]); });
     const unsigned valid = n - q >= std::size_t(W) ? (1u << W) - 1 : (1u << (n - q)) - 1;
     auto field = [&](const double* column) { return L::lookup(column, pi); };
     auto from_state = [&](double State::*m) { return L::make([&](int l) { return state[c[l]].*m; }); };
