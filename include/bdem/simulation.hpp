@@ -887,18 +887,6 @@ private:
                       auto&& breakage) {
       const Index i = bi[b], j = bj[b];
       shear[b] = shear_displacement;
-      if constexpr (Pass == BondPass::ghost) {
-        // (the bond's owner keeps its outputs and books)
-        if (owner.owns(j)) {
-          force[j] += force_j;
-          torque[j] += torque_j;
-        }
-        if (owner.owns(i)) {
-          force[i] -= force_j;
-          torque[i] -= torque_i;
-        }
-        return;
-      }
       if constexpr (Pass == BondPass::arrays) {
         out_f[b] = force_j;
         out_tj[b] = torque_j;
@@ -919,6 +907,7 @@ private:
           run_torque -= torque_i;
         }
       }
+      if constexpr (Pass == BondPass::ghost) return;  // (its owner keeps the outputs and books)
       work -= power;
       normal_force[b] = bond_normal_force;
       damage[b] = bond_damage;
@@ -1284,7 +1273,8 @@ private:
   // so no thread reads what another writes in the pass but the particle
   // states of the step before (like the halo of a domain decomposition).
   // The copies are taken when the routes are built and renewed after any
-  // step that did not advance them (another scheme, bonds edited or broken).
+  // step that did not advance them (a gather step of the automatic trial);
+  // broken or edited bonds rebuild the routes.
   struct TeamRoutes {
     std::size_t particles[2] = {0, 0};
     std::size_t bonds[2] = {0, 0};  // t's bond rows
