@@ -4,7 +4,7 @@
 // scaled by --scale (N grows as scale^3), between the rig's platens,
 // loaded at the default strain rate, exactly as the cyclic example runs.
 //
-//   bench_step [--scale S] [--steps K] [--repeat R] [--warmup W] [--threads T]
+//   bench_step [--scale S] [--steps K] [--repeat R] [--warmup W] [--threads T[,T2...]]
 //              [--shuffle] [--no-reorder] [--packing-cache DIR] [--seed N]
 //              [--packing FILE] [--gamma G] [--scheme S] [--phases]
 //
@@ -19,6 +19,11 @@
 //                  clock reads, so the step figures are not the headline ones);
 //   --scheme S     force scheme: automatic (default), direct (one thread,
 //                  scatter) or gather (two-pass, any thread count).
+//   --threads 1,2  one simulation of the sample per thread count, timed in
+//                  alternating repeats (order reversed every round) within
+//                  one process: on a machine whose speed drifts, both see
+//                  the same conditions; the speed-up is the median of the
+//                  per-round ratios.
 // The packing is cached as text under --packing-cache (default: the
 // working folder) so that every binary times the same sample; --packing
 // reads one instead (examples/data/default_packing.txt is the default
@@ -34,6 +39,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <string>
@@ -54,7 +60,7 @@ namespace {
 struct Options {
   double scale = 1;
   long steps = 500, repeat = 5, warmup = 300;
-  int threads = 0;
+  std::vector<int> threads{0};  // 0: OpenMP's default
   bool shuffle = false, reorder = true, phases = false;
   std::string scheme = "automatic";
   std::string packing;  // a packing file instead of a generated cylinder
@@ -76,7 +82,16 @@ Options parse(int argc, char** argv) {
     else if (a == "--steps") o.steps = std::stol(value());
     else if (a == "--repeat") o.repeat = std::stol(value());
     else if (a == "--warmup") o.warmup = std::stol(value());
-    else if (a == "--threads") o.threads = std::stoi(value());
+    else if (a == "--threads") {
+      o.threads.clear();
+      std::string list = value();
+      for (std::size_t at = 0; at <= list.size();) {
+        const std::size_t comma = std::min(list.find(',', at), list.size());
+        o.threads.push_back(std::stoi(list.substr(at, comma - at)));
+        if (o.threads.back() < 1) throw bdem::Error("--threads: counts of at least 1");
+        at = comma + 1;
+      }
+    }
     else if (a == "--shuffle") o.shuffle = true;
     else if (a == "--no-reorder") o.reorder = false;
     else if (a == "--phases") o.phases = true;
@@ -120,30 +135,29 @@ double cpu_seconds() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
-  const Options o = parse(argc, argv);
+// Threads of OpenMP's team from now on (0: the default); the count in use.
+int use_threads(int t) {
 #ifdef _OPENMP
-  if (o.threads > 0) omp_set_num_threads(o.threads);
-  const int threads = omp_get_max_threads();
+  static const int initial = omp_get_max_threads();
+  omp_set_num_threads(t > 0 ? t : initial);
+  return omp_get_max_threads();
 #else
-  const int threads = 1;
+  (void)t;
+  return 1;
 #endif
-  bdem::Packing<double> packing = sample(o);
-  if (o.shuffle) {
-    std::vector<std::size_t> order(packing.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    std::mt19937_64 rng(12345);
-    std::shuffle(order.begin(), order.end(), rng);
-    auto copy = packing;
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      packing.position[k] = copy.position[order[k]];
-      packing.radius[k] = copy.radius[order[k]];
-      packing.phase[k] = copy.phase[order[k]];
-    }
-  }
+}
 
+// One simulation of the sample, loaded as the cyclic example is, and its timings.
+struct Case {
+  int threads = 1;
+  std::unique_ptr<bdem::ConcreteSimulation> sim;
+  std::unique_ptr<bdem::CompressionRig<bdem::ConcreteSimulation>> rig;
+  bool reordered = false;
+  double warm = 0;
+  std::vector<double> per_step, cpu_per_step;
+};
+
+Case make_case(const Options& o, const bdem::Packing<double>& packing, int threads) {
   // As examples/compression_driver.hpp: damping 0.3, safety 0.3, the
   // model's default laws with the bonding range of the default config.
   bdem::ConcreteParameters model;
@@ -162,74 +176,86 @@ int main(int argc, char** argv) try {
 #if defined(BDEM_SIMULATION_HAS_VECTOR_WIDTH)
   ss.vector_width = o.vector_width;
 #endif
-  bdem::ConcreteSimulation sim(bdem::concrete_particles(packing, model),
-                               bdem::make_concrete_table(model), ss);
-  sim.create_bonds(model.bonding);
-  bool reordered = false;
+  Case c;
+  c.threads = threads;
+  c.sim = std::make_unique<bdem::ConcreteSimulation>(bdem::concrete_particles(packing, model),
+                                                     bdem::make_concrete_table(model), ss);
+  c.sim->create_bonds(model.bonding);
 #if defined(BDEM_SIMULATION_HAS_REORDER)
   if (o.reorder) {
-    sim.reorder_particles();
-    reordered = true;
+    c.sim->reorder_particles();
+    c.reordered = true;
   }
 #endif
   bdem::RigSettings<double> rs;
   rs.strain_rate = 0.1;
   const double d = packing.domain.get("diameter");
   rs.area = bdem::pi<double> * 0.25 * d * d;
-  bdem::CompressionRig<bdem::ConcreteSimulation> rig(sim, bdem::Protocol::monotonic(3 * 0.0022),
-                                                     rs, model.platen);
-  const double dt = sim.time_step();
+  c.rig = std::make_unique<bdem::CompressionRig<bdem::ConcreteSimulation>>(
+      *c.sim, bdem::Protocol::monotonic(3 * 0.0022), rs, model.platen);
+  (void)c.sim->time_step();
 #if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
-  if (o.phases) sim.enable_phase_timing();
+  if (o.phases) c.sim->enable_phase_timing();
 #endif
+  return c;
+}
 
+// Between the cases of a paired run: at least a quarter of a repeat, and
+// for a one-thread case at least 20 ms, by when the previous case's idle
+// OpenMP worker has stopped spinning (libgomp spins a few ms). Measured:
+// timed right after a two-thread repeat, the default sample's one-thread
+// step took 405 us instead of 370 us; after these steps, the same as in a
+// one-thread-only run.
+constexpr long settle_ms = 20;
+void settle(Case& c, long steps) {
   using clock = std::chrono::steady_clock;
-  auto t0 = clock::now();
-  sim.run(std::uint64_t(o.warmup));
-  const double warm = std::chrono::duration<double>(clock::now() - t0).count();
-  std::vector<double> per_step, cpu_per_step;
-  for (long r = 0; r < o.repeat; ++r) {
-    t0 = clock::now();
-    const double c0 = cpu_seconds();
-    sim.run(std::uint64_t(o.steps));
-    per_step.push_back(std::chrono::duration<double>(clock::now() - t0).count() / double(o.steps));
-    cpu_per_step.push_back((cpu_seconds() - c0) / double(o.steps));
+  const auto t0 = clock::now();
+  long done = 0;
+  while (done < (steps + 3) / 4 ||
+         (c.threads == 1 && clock::now() - t0 < std::chrono::milliseconds(settle_ms))) {
+    c.sim->run(1);
+    ++done;
   }
-  std::vector<double> sorted = per_step;
-  std::sort(sorted.begin(), sorted.end());
-  const double median = sorted[sorted.size() / 2];
-  std::sort(cpu_per_step.begin(), cpu_per_step.end());
-  const double cpu_median = cpu_per_step[cpu_per_step.size() / 2];
-  const double np = double(sim.particles().size()), nb = double(sim.bonds().size());
+}
 
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void report(const Options& o, const bdem::Packing<double>& packing, Case& c) {
+  auto& sim = *c.sim;
+  const double median = median_of(c.per_step), cpu_median = median_of(c.cpu_per_step);
+  const double min_cpu = *std::min_element(c.cpu_per_step.begin(), c.cpu_per_step.end());
+  const double np = double(sim.particles().size()), nb = double(sim.bonds().size());
   std::printf("# bench_step: bonded concrete cylinder %.4g x %.4g m (%s), gamma %.3g, %s%s\n",
-              d, packing.domain.get("height"),
+              packing.domain.get("diameter"), packing.domain.get("height"),
               o.packing.empty() ? ("generated, scale " + std::to_string(o.scale)).c_str() : o.packing.c_str(),
               o.gamma, o.shuffle ? "shuffled particle order, " : "",
-              reordered ? "reordered at set-up" : "no reorder");
+              c.reordered ? "reordered at set-up" : "no reorder");
   std::printf("# particles %.0f, bonds %.0f, contact candidates %zu, contacts %zu, dt %.3g s, "
               "strain after the run %.3e, broken bonds %zu\n",
-              np, nb, sim.contacts().size(), sim.active_contacts(), dt, rig.strain(),
+              np, nb, sim.contacts().size(), sim.active_contacts(), sim.time_step(), c.rig->strain(),
               sim.bonds().broken.size());
   unsigned lanes = 1;
   std::string scheme = o.scheme;
 #if defined(BDEM_SIMULATION_HAS_VECTOR_WIDTH)
   lanes = sim.vector_width();
-  if (o.scheme == "automatic" && threads > 1)
+  if (o.scheme == "automatic" && c.threads > 1)
     scheme += sim.team_scheme_chosen() == bdem::ForceScheme::owned    ? " (chose owned)"
               : sim.team_scheme_chosen() == bdem::ForceScheme::gather ? " (chose gather)"
                                                                       : " (trial running)";
 #endif
   std::printf("# threads %d, scheme %s, bond kernel lanes %u, flags: %s, warm-up %ld steps in %.3g s\n",
-              threads, scheme.c_str(), lanes, BDEM_CXX_FLAGS, o.warmup, warm);
+              c.threads, scheme.c_str(), lanes, BDEM_CXX_FLAGS, o.warmup, c.warm);
   std::printf("# repeats (us/step):");
-  for (double v : per_step) std::printf(" %.1f", v * 1e6);
+  for (double v : c.per_step) std::printf(" %.1f", v * 1e6);
   std::printf("\n");
   std::printf("particles %.0f bonds %.0f threads %d us_per_step %.2f ns_per_particle_step %.2f "
               "ns_per_bond_step %.2f particle_steps_per_s %.4g bond_updates_per_s %.4g "
               "cpu_us_per_step %.2f min_cpu_us_per_step %.2f\n",
-              np, nb, threads, median * 1e6, median * 1e9 / np, median * 1e9 / nb, np / median,
-              nb / median, cpu_median * 1e6, cpu_per_step.front() * 1e6);
+              np, nb, c.threads, median * 1e6, median * 1e9 / np, median * 1e9 / nb, np / median,
+              nb / median, cpu_median * 1e6, min_cpu * 1e6);
 #if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
   const auto& t = sim.phase_times();
   const double total = t.total();
@@ -240,6 +266,61 @@ int main(int argc, char** argv) try {
     std::printf("\n");
   }
 #endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const Options o = parse(argc, argv);
+  bdem::Packing<double> packing = sample(o);
+  if (o.shuffle) {
+    std::vector<std::size_t> order(packing.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::mt19937_64 rng(12345);
+    std::shuffle(order.begin(), order.end(), rng);
+    auto copy = packing;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      packing.position[k] = copy.position[order[k]];
+      packing.radius[k] = copy.radius[order[k]];
+      packing.phase[k] = copy.phase[order[k]];
+    }
+  }
+  std::vector<Case> cases;
+  for (int t : o.threads) cases.push_back(make_case(o, packing, use_threads(t)));
+
+  using clock = std::chrono::steady_clock;
+  for (Case& c : cases) {
+    use_threads(c.threads);
+    const auto t0 = clock::now();
+    c.sim->run(std::uint64_t(o.warmup));
+    c.warm = std::chrono::duration<double>(clock::now() - t0).count();
+  }
+  for (long r = 0; r < o.repeat; ++r)
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      Case& c = cases[r % 2 ? cases.size() - 1 - k : k];
+      use_threads(c.threads);
+      // (untimed steps first: the caches hold the other case's sample, and
+      // the other case's idle team is still spinning: see PERFORMANCE.md)
+      if (cases.size() > 1) settle(c, o.steps);
+      const auto t0 = clock::now();
+      const double c0 = cpu_seconds();
+      c.sim->run(std::uint64_t(o.steps));
+      c.per_step.push_back(std::chrono::duration<double>(clock::now() - t0).count() / double(o.steps));
+      c.cpu_per_step.push_back((cpu_seconds() - c0) / double(o.steps));
+    }
+  for (Case& c : cases) report(o, packing, c);
+  // Speed-ups against the first count, round by round.
+  for (std::size_t k = 1; k < cases.size(); ++k) {
+    std::vector<double> ratio;
+    for (long r = 0; r < o.repeat; ++r)
+      ratio.push_back(cases[0].per_step[std::size_t(r)] / cases[k].per_step[std::size_t(r)]);
+    std::printf("speedup threads %d over %d median_of_round_ratios %.3f min_ratio %.3f "
+                "max_ratio %.3f ratio_of_medians %.3f rounds %ld\n",
+                cases[k].threads, cases[0].threads, median_of(ratio),
+                *std::min_element(ratio.begin(), ratio.end()),
+                *std::max_element(ratio.begin(), ratio.end()),
+                median_of(cases[0].per_step) / median_of(cases[k].per_step), o.repeat);
+  }
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "error: %s\n", e.what());
