@@ -206,12 +206,32 @@ void platen_scan() {
     set_threads(1);
     return std::tuple{q, ws, platen.force(), platen.stored_energy(), platen.touching()};
   };
+  // The team form: uneven parts (one empty, one across a 65536-particle
+  // block of the sums), as a team's threads would scan them.
+  auto run_parts = [&] {
+    ParticleStore<double> q = p;
+    Platen<Law> platen(0.001, +1, {30e9, 0.3, 0.2});
+    platen.set_velocity(1e-3);
+    const std::size_t n = q.size(), cut[] = {0, 1000, 1000, 70000, n};
+    std::pair<double, double> ws{};
+    for (int s = 0; s < 5; ++s) {
+      q.clear_forces();
+      platen.prepare(n, 4);
+      for (std::size_t part : {2, 0, 3, 1}) platen.scan(q, 1e-7, part, cut[part], cut[part + 1]);
+      ws = platen.finish();
+      platen.advance(1e-7);
+    }
+    return std::tuple{q, ws, platen.force(), platen.stored_energy(), platen.touching()};
+  };
   const auto [q1, w1, f1, e1, n1] = run(1);
   const auto [q2, w2, f2, e2, n2] = run(2);
+  const auto [q3, w3, f3, e3, n3] = run_parts();
   std::printf("platen scan: %zu touching, force %.6g N\n", n1, f1);
   CHECK(n1 > 1000);
   CHECK(same_bits(q1.force, q2.force) && same_bits(q1.torque, q2.torque));
   CHECK(f1 == f2 && e1 == e2 && n1 == n2 && w1 == w2);
+  CHECK(same_bits(q1.force, q3.force) && same_bits(q1.torque, q3.torque));
+  CHECK(f1 == f3 && e1 == e3 && n1 == n3 && w1 == w3);
 }
 
 // Reordering at set-up: the same physics up to round-off.

@@ -217,6 +217,16 @@ public:
     std::function<void(Simulation&)> apply;
     std::function<void(const Simulation&, std::vector<S>&)> add_stiffness = {};
     std::function<void(Simulation&, const std::vector<Index>&)> reorder = {};
+    // Optional, for a team step: prepare_parts(sim, parts) on one thread
+    // before the step's region, then apply_part(sim, t, k0, k1) by each
+    // thread t for the particles it integrates (ascending runs), after
+    // their forces are complete, then apply(sim), which then only sums the
+    // parts. The boundary's per-particle work then runs on the thread that
+    // owns the particles, not in the step's one-thread section (the rig's
+    // platens: 8-10 us of a 250 us two-thread step on the default sample,
+    // 1.5 us after).
+    std::function<void(Simulation&, std::size_t)> prepare_parts = {};
+    std::function<void(Simulation&, std::size_t, std::size_t, std::size_t)> apply_part = {};
   };
 
   // The team scheme settings.force_scheme = automatic chose (gather or
@@ -1476,6 +1486,8 @@ private:
         for (std::size_t k = 0; k < particle_blocks; ++k) integrate(k);
     } else {
 #ifdef _OPENMP
+      for (auto& boundary : boundaries_)
+        if (boundary.apply_part) boundary.prepare_parts(*this, std::size_t(threads));
 #pragma omp parallel num_threads(threads)
       {
         const std::size_t t = std::size_t(omp_get_thread_num());
@@ -1513,6 +1525,10 @@ private:
           breakage();
         }
         for (std::size_t k = mine.particle_blocks[0]; k < mine.particle_blocks[1]; ++k) gather(k);
+        for (auto& boundary : boundaries_)
+          if (boundary.apply_part)
+            boundary.apply_part(*this, t, std::min(n, mine.particle_blocks[0] * reduction_block),
+                                std::min(n, mine.particle_blocks[1] * reduction_block));
 #pragma omp barrier
 #pragma omp single
         boundaries();

@@ -82,6 +82,17 @@ public:
         [this](const Sim& s, std::vector<S>& k) {
           bottom_.add_stiffness(s.particles(), k);
           top_.add_stiffness(s.particles(), k);
+        },
+        {},
+        [this](Sim& s, std::size_t parts) {
+          bottom_.prepare(s.particles().size(), parts);
+          top_.prepare(s.particles().size(), parts);
+          part_dt_ = s.time_step();
+          parted_ = true;
+        },
+        [this](Sim& s, std::size_t part, std::size_t k0, std::size_t k1) {
+          bottom_.scan(s.particles(), part_dt_, part, k0, k1);
+          top_.scan(s.particles(), part_dt_, part, k0, k1);
         }});
     start_segment(0);
   }
@@ -193,8 +204,10 @@ private:
 
   void apply(Sim& sim) {
     const S dt = sim.time_step();
-    auto [w_bottom, slip_bottom] = bottom_.apply(sim.particles(), dt);
-    auto [w_top, slip_top] = top_.apply(sim.particles(), dt);
+    // (after a team's parts, only their sums)
+    auto [w_bottom, slip_bottom] = parted_ ? bottom_.finish() : bottom_.apply(sim.particles(), dt);
+    auto [w_top, slip_top] = parted_ ? top_.finish() : top_.apply(sim.particles(), dt);
+    parted_ = false;
     sim.add_boundary_work(w_bottom + w_top);
     sim.add_friction_dissipation(slip_bottom + slip_top);
     sim.set_boundary_stored_energy(platen_stored_energy());
@@ -222,6 +235,8 @@ private:
   S segment_time_ = 0;
   S ramp_from_ = 0, ramp_to_ = 0;  // platen velocities at the ends of the segment's ramp
   bool changed_ = false;
+  bool parted_ = false;  // the team scanned the platens in parts this step
+  S part_dt_ = 0;
 };
 
 }  // namespace bdem

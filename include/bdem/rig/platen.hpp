@@ -12,6 +12,7 @@
 #include <bdem/core/particles.hpp>
 #include <bdem/laws/concepts.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -43,10 +44,7 @@ public:
   // done on the sample and the energy dissipated by sliding over `dt`
   // (platen displacement of this step: velocity * dt).
   std::pair<S, S> apply(ParticleStore<S>& p, S dt) {
-    if (shear_.size() != p.size()) {
-      shear_.assign(p.size(), Vec3<S>::Zero());
-      touching_flag_.assign(p.size(), 0);
-    }
+    resize_history(p.size());
     // Fixed blocks (a sample below `block` particles is one block, summed in
     // particle order); block sums added in order: the same result on any
     // number of threads.
@@ -64,6 +62,53 @@ public:
       slip += partial_[5 * k + 2];
       work += partial_[5 * k + 3];
       touching += std::size_t(partial_[5 * k + 4]);
+    }
+    force_ = force;
+    stored_ = stored;
+    touching_ = touching;
+    return {work, slip};
+  }
+
+  // The same in parts, for a team that owns contiguous runs of particles
+  // (Simulation's team step): prepare(n, parts) on one thread, then
+  // scan(p, dt, part, k0, k1) by each thread for its ascending run [k0, k1)
+  // (forces on those particles only), then finish() on one thread. Same
+  // forces and, summed in particle order as apply() sums them, the same
+  // bits; no thread touches another's particles.
+  void prepare(std::size_t n, std::size_t parts) {
+    resize_history(n);
+    parts_.resize(parts);
+    for (auto& part : parts_) part.clear();
+  }
+  void scan(ParticleStore<S>& p, S dt, std::size_t part, std::size_t k0, std::size_t k1) {
+    std::vector<Touch>& list = parts_[part];
+    for (std::size_t k = k0; k < k1; ++k) {
+      Touch t;
+      if (touch(p, dt, k, t)) list.push_back(t);
+    }
+  }
+  std::pair<S, S> finish() {
+    const std::size_t n = touching_flag_.size(), blocks = block_count(n, block);
+    S force = 0, stored = 0, slip = 0, work = 0;
+    std::size_t touching = 0, part = 0, at = 0;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const std::size_t end = std::min(n, (b + 1) * block);
+      S block_sums[4] = {0, 0, 0, 0};
+      for (; part < parts_.size(); ++part, at = 0) {
+        const std::vector<Touch>& list = parts_[part];
+        for (; at < list.size() && list[at].k < end; ++at) {
+          block_sums[0] += list[at].normal;
+          block_sums[1] += list[at].stored;
+          block_sums[2] += list[at].slip;
+          block_sums[3] += list[at].work;
+          ++touching;
+        }
+        if (at < list.size()) break;  // the rest is in later blocks
+      }
+      force += block_sums[0];
+      stored += block_sums[1];
+      slip += block_sums[2];
+      work += block_sums[3];
     }
     force_ = force;
     stored_ = stored;
@@ -109,45 +154,65 @@ private:
   static constexpr std::size_t block = 65536;
   static constexpr std::size_t parallel_min_particles = 32768;
 
-  // Particles [k0, k1): forces, and into out: force, stored, slip, work, touching.
-  void apply_block(ParticleStore<S>& p, S dt, std::size_t k0, std::size_t k1, S* out) {
-    const Vec3<S> n(0, 0, S(facing_));  // from the platen into the sample
-    const Vec3<S> wall_velocity(0, 0, velocity_);
-    S force = 0, stored = 0, slip = 0, work = 0;
-    std::size_t touching = 0;
+  void resize_history(std::size_t n) {
+    if (shear_.size() != n) {
+      shear_.assign(n, Vec3<S>::Zero());
+      touching_flag_.assign(n, 0);
+    }
+  }
+
+  // What one touching particle adds to the platen's sums.
+  struct Touch {
+    std::size_t k = 0;
+    S normal = 0, stored = 0, slip = 0, work = 0;
+  };
+
+  // Particle k: if it touches, its force and torque, and its part of the
+  // sums in t.
+  bool touch(ParticleStore<S>& p, S dt, std::size_t k, Touch& t) {
     // Most particles are far from the platen: the scan reads z and r only
     // and writes nothing for them (a shear displacement is reset once, when
     // its particle leaves).
-    const Vec3<S>* const x = p.position.data();
-    const S* const radius = p.radius.data();
-    for (std::size_t k = k0; k < k1; ++k) {
-      const S gap = S(facing_) * (x[k].z() - z_) - radius[k];
-      if (gap >= S(0)) {
-        if (touching_flag_[k]) [[unlikely]] {
-          shear_[k].setZero();
-          touching_flag_[k] = 0;
-        }
-        continue;
+    const S gap = S(facing_) * (p.position[k].z() - z_) - p.radius[k];
+    if (gap >= S(0)) {
+      if (touching_flag_[k]) [[unlikely]] {
+        shear_[k].setZero();
+        touching_flag_[k] = 0;
       }
-      touching_flag_[k] = 1;
-      const S overlap = -gap;
-      const Vec3<S> arm = -(p.radius[k] - S(0.5) * overlap) * n;  // contact point - centre
-      PairFrame<S> f;
-      f.normal = n;
-      f.distance = p.radius[k] - overlap;
-      f.arm_i = Vec3<S>::Zero();
-      f.arm_j = arm;
-      f.relative_velocity = p.velocity[k] + p.spin[k].cross(arm) - wall_velocity;
-      advance_shear_displacement(shear_[k], f, Vec3<S>(Vec3<S>::Zero()), p.spin[k], dt);
-      const ContactGeometry<S> g{overlap, p.radius[k], -f.relative_velocity.dot(n), p.mass[k]};
-      const ContactForce<S> cf = Law::respond(params_, g, shear_[k]);
-      const Vec3<S> fk = cf.normal * n + cf.tangential;
-      p.force[k] += fk;
-      p.torque[k] += arm.cross(fk);
-      force += cf.normal;
-      stored += cf.stored_energy;
-      slip += cf.slip_work;
-      work += fk.dot(wall_velocity) * dt;
+      return false;
+    }
+    const Vec3<S> n(0, 0, S(facing_));  // from the platen into the sample
+    const Vec3<S> wall_velocity(0, 0, velocity_);
+    touching_flag_[k] = 1;
+    const S overlap = -gap;
+    const Vec3<S> arm = -(p.radius[k] - S(0.5) * overlap) * n;  // contact point - centre
+    PairFrame<S> f;
+    f.normal = n;
+    f.distance = p.radius[k] - overlap;
+    f.arm_i = Vec3<S>::Zero();
+    f.arm_j = arm;
+    f.relative_velocity = p.velocity[k] + p.spin[k].cross(arm) - wall_velocity;
+    advance_shear_displacement(shear_[k], f, Vec3<S>(Vec3<S>::Zero()), p.spin[k], dt);
+    const ContactGeometry<S> g{overlap, p.radius[k], -f.relative_velocity.dot(n), p.mass[k]};
+    const ContactForce<S> cf = Law::respond(params_, g, shear_[k]);
+    const Vec3<S> fk = cf.normal * n + cf.tangential;
+    p.force[k] += fk;
+    p.torque[k] += arm.cross(fk);
+    t = {k, cf.normal, cf.stored_energy, cf.slip_work, fk.dot(wall_velocity) * dt};
+    return true;
+  }
+
+  // Particles [k0, k1): forces, and into out: force, stored, slip, work, touching.
+  void apply_block(ParticleStore<S>& p, S dt, std::size_t k0, std::size_t k1, S* out) {
+    S force = 0, stored = 0, slip = 0, work = 0;
+    std::size_t touching = 0;
+    for (std::size_t k = k0; k < k1; ++k) {
+      Touch t;
+      if (!touch(p, dt, k, t)) continue;
+      force += t.normal;
+      stored += t.stored;
+      slip += t.slip;
+      work += t.work;
       ++touching;
     }
     out[0] = force;
@@ -166,6 +231,7 @@ private:
   std::vector<Vec3<S>> shear_;
   std::vector<std::uint8_t> touching_flag_;  // touching at the last apply
   std::vector<S> partial_;
+  std::vector<std::vector<Touch>> parts_;  // scan()'s touching particles, one list per part
 };
 
 }  // namespace bdem
