@@ -36,12 +36,17 @@ c.get("model", {}).pop("caps", None)
 json.dump(c, open(out, "w"), indent=1)
 PY
 
+# Both on the same core (PIN, default CPU 0): on a VM the two cores' speeds
+# differ by up to 1.3-1.5x for minutes at a time (docs/PERFORMANCE.md 2.8),
+# which would otherwise decide the ratio of a round. PIN= (empty) unpins.
+pin=${PIN-taskset -c 0}
+command -v taskset > /dev/null || pin=
 declare -A bin=([old]="$work/old-build/examples/cyclic_compression" [new]=build/release/examples/cyclic_compression)
 : > "$work/rates.txt"
 for r in $(seq "$rounds"); do
   for v in old new; do
     rm -rf "$work/run-$v"
-    /usr/bin/time -f "%U" -o "$work/cpu-$v" timeout -s INT "$seconds" "${bin[$v]}" \
+    /usr/bin/time -f "%U" -o "$work/cpu-$v" $pin timeout -s INT "$seconds" "${bin[$v]}" \
         --config "$work/config.json" --out "$work/run-$v" --threads 1 > "$work/log-$v" 2>&1 || true
     steps=$(tr '\r' '\n' < "$work/log-$v" | grep -E '^(interrupted|done):' | awk '{print $2}')
     cpu=$(tail -1 "$work/cpu-$v")
