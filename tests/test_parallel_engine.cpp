@@ -277,6 +277,10 @@ void reorder_invariance() {
   CHECK(worst < 1e-9 * scale);
   // A boundary that keeps particle indices cannot follow a reorder.
   CHECK_THROWS_WITH(sorted->reorder_particles(), "reorder handler");
+  // A boundary's team parts come as a pair.
+  Sim::Boundary half{[](Sim&) {}};
+  half.apply_part = [](Sim&, std::size_t, std::size_t, std::size_t) {};
+  CHECK_THROWS_WITH(plain->add_boundary(half), "prepare_parts and apply_part");
 }
 
 // Reordering mid-run keeps each contact's history (by original pair).

@@ -284,6 +284,8 @@ public:
     require(settings_.reorder_distance == S(0) || bool(boundary.reorder),
             "boundary reorder handler", 0,
             "settings.reorder_distance > 0 needs boundaries that follow a reordering");
+    require(bool(boundary.prepare_parts) == bool(boundary.apply_part), "boundary parts", 0,
+            "prepare_parts and apply_part come together (or neither)");
     boundaries_.push_back(std::move(boundary));
   }
   void add_boundary(std::function<void(Simulation&)> apply) {
