@@ -44,37 +44,24 @@ public:
   // done on the sample and the energy dissipated by sliding over `dt`
   // (platen displacement of this step: velocity * dt).
   std::pair<S, S> apply(ParticleStore<S>& p, S dt) {
-    resize_history(p.size());
     // Fixed blocks (a sample below `block` particles is one block, summed in
-    // particle order); block sums added in order: the same result on any
-    // number of threads.
+    // particle order), one part each; block sums added in order (finish):
+    // the same result on any number of threads.
     const std::size_t n = p.size(), blocks = block_count(n, block);
-    partial_.assign(5 * blocks, S(0));
+    prepare(n, blocks);
     for_blocks(
         n, team_size(n, parallel_min_particles),
-        [&](std::size_t k, std::size_t k0, std::size_t k1) { apply_block(p, dt, k0, k1, &partial_[5 * k]); },
-        block);
-    S force = 0, stored = 0, slip = 0, work = 0;
-    std::size_t touching = 0;
-    for (std::size_t k = 0; k < blocks; ++k) {
-      force += partial_[5 * k];
-      stored += partial_[5 * k + 1];
-      slip += partial_[5 * k + 2];
-      work += partial_[5 * k + 3];
-      touching += std::size_t(partial_[5 * k + 4]);
-    }
-    force_ = force;
-    stored_ = stored;
-    touching_ = touching;
-    return {work, slip};
+        [&](std::size_t k, std::size_t k0, std::size_t k1) { scan(p, dt, k, k0, k1); }, block);
+    return finish();
   }
 
   // The same in parts, for a team that owns contiguous runs of particles
   // (Simulation's team step): prepare(n, parts) on one thread, then
   // scan(p, dt, part, k0, k1) by each thread for its ascending run [k0, k1)
-  // (forces on those particles only), then finish() on one thread. Same
-  // forces and, summed in particle order as apply() sums them, the same
-  // bits; no thread touches another's particles.
+  // (forces on those particles only), then finish() on one thread: sums in
+  // particle order within each fixed block, then over the blocks, however
+  // the runs are cut, so the same bits as apply(); no thread touches
+  // another's particles.
   void prepare(std::size_t n, std::size_t parts) {
     resize_history(n);
     parts_.resize(parts);
@@ -202,26 +189,6 @@ private:
     return true;
   }
 
-  // Particles [k0, k1): forces, and into out: force, stored, slip, work, touching.
-  void apply_block(ParticleStore<S>& p, S dt, std::size_t k0, std::size_t k1, S* out) {
-    S force = 0, stored = 0, slip = 0, work = 0;
-    std::size_t touching = 0;
-    for (std::size_t k = k0; k < k1; ++k) {
-      Touch t;
-      if (!touch(p, dt, k, t)) continue;
-      force += t.normal;
-      stored += t.stored;
-      slip += t.slip;
-      work += t.work;
-      ++touching;
-    }
-    out[0] = force;
-    out[1] = stored;
-    out[2] = slip;
-    out[3] = work;
-    out[4] = S(touching);
-  }
-
   S z_;
   int facing_;
   typename Law::Params params_;
@@ -230,7 +197,6 @@ private:
   std::size_t touching_ = 0;
   std::vector<Vec3<S>> shear_;
   std::vector<std::uint8_t> touching_flag_;  // touching at the last apply
-  std::vector<S> partial_;
   std::vector<std::vector<Touch>> parts_;  // scan()'s touching particles, one list per part
 };
 
