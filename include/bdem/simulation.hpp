@@ -43,6 +43,7 @@
 #include <bdem/core/parallel.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/core/phase_table.hpp>
+#include <bdem/core/prefetch.hpp>
 #include <bdem/core/reorder.hpp>
 #include <bdem/integrate/concepts.hpp>
 #include <bdem/integrate/time_step.hpp>
@@ -958,6 +959,7 @@ private:
         };
         while (k < b1) {
           const std::size_t n = std::min(BondBatch::size, b1 - k);
+          if (!list) prefetch_bond_rows(B, k + bond_prefetch_distance, Pass);
           batch_kernels_.kinematics(in, k, n, t);
           const unsigned by_law =
               law_lanes_ ? law_lanes_(law_lanes_table_, pair, state, list, k, n, t) : (1u << n) - 1;
@@ -997,6 +999,33 @@ private:
     flush_run();
     partial[0] = S(0);
     partial[1] = work;
+  }
+
+  // One batch of the store's rows, `first` on (this block's or the next
+  // one's), into the cache: every column the bond pass reads, and for
+  // writing those it writes (core/prefetch.hpp). Three batches ahead: the
+  // 1e5 and 1e6 cylinders' steps were 15 % shorter with 32-64 rows, less so
+  // with 128 (docs/PERFORMANCE.md, section 2.9).
+  static constexpr std::size_t bond_prefetch_distance = 3 * BondBatch::size;
+  void prefetch_bond_rows(const Bonds& B, std::size_t first, BondPass pass) {
+    constexpr std::size_t m = BondBatch::size;
+    if (first + m > B.size()) return;  // (the store's last rows come without)
+    prefetch_rows<m>(B.i.data() + first);
+    prefetch_rows<m>(B.j.data() + first);
+    prefetch_rows<m>(B.pair.data() + first);
+    prefetch_rows<m>(B.length0.data() + first);
+    prefetch_rows<m>(B.area.data() + first);
+    prefetch_rows<m>(B.branch_i.data() + first);
+    prefetch_rows<m, true>(B.shear_displacement.data() + first);
+    prefetch_rows<m, true>(B.state.data() + first);
+    if (pass == BondPass::ghost) return;  // (outputs stay with the owner)
+    prefetch_rows<m, true>(B.normal_force.data() + first);
+    prefetch_rows<m, true>(B.damage.data() + first);
+    prefetch_rows<m, true>(strain_normal_.data() + first);
+    if (pass != BondPass::arrays) return;
+    prefetch_rows<m, true>(bond_force_.data() + first);
+    prefetch_rows<m, true>(bond_torque_i_.data() + first);
+    prefetch_rows<m, true>(bond_torque_j_.data() + first);
   }
 
   // Records the broken bonds (bond order), frees their contact candidates.

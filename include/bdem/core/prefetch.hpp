@@ -1,0 +1,31 @@
+#pragma once
+// Software prefetch of the rows a loop will reach a little later.
+//
+// Why: the bond pass streams a dozen columns at once (particle indices,
+// geometry, shear displacement, law state, outputs). Once they no longer fit
+// the last-level cache the hardware prefetcher does not run far enough
+// ahead on so many streams, and the kernel waits for memory between its
+// arithmetic (docs/PERFORMANCE.md, section 2.9). A hint for each cache line
+// of the rows a few batches ahead lets the loads overlap the arithmetic. A
+// prefetch never faults and changes no result.
+#include <cstddef>
+
+namespace bdem {
+
+inline constexpr std::size_t cache_line = 64;
+
+// Hints the cache lines of p[0 .. Count) into the cache (a line the range
+// only ends in may be left to the next range's hint); ForWrite asks for
+// the lines in a writable state (PREFETCHW where the target has it), so
+// that the stores that follow need no second trip to memory. Count is a
+// constant: the hints unroll into a few instructions.
+template <std::size_t Count, bool ForWrite = false, class T>
+inline void prefetch_rows([[maybe_unused]] const T* p) {
+#if defined(__GNUC__)
+  const char* const begin = reinterpret_cast<const char*>(p);
+  for (std::size_t o = 0; o < Count * sizeof(T); o += cache_line)
+    __builtin_prefetch(begin + o, ForWrite ? 1 : 0, 3);
+#endif
+}
+
+}  // namespace bdem
