@@ -15,8 +15,9 @@
 //                  packing in no spatial order costs);
 //   --no-reorder   do not call Simulation::reorder_particles() (engines
 //                  that have it: space-filling-curve order at set-up);
-//   --phases       time the phases of the step (wall time per phase; adds
-//                  clock reads, so the step figures are not the headline ones);
+//   --phases       time the phases of the step (wall time per phase and step
+//                  after the warm-up; adds clock reads, so the step figures
+//                  are not the headline ones);
 //   --scheme S     force scheme: automatic (default), direct (one thread,
 //                  scatter) or gather (two-pass, any thread count).
 //   --threads 1,2  one simulation of the sample per thread count, timed in
@@ -155,6 +156,9 @@ struct Case {
   bool reordered = false;
   double warm = 0;
   std::vector<double> per_step, cpu_per_step;
+#if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
+  bdem::PhaseTimes after_warmup;  // (the phases of the timed and settling steps are the rest)
+#endif
 };
 
 Case make_case(const Options& o, const bdem::Packing<double>& packing, int threads) {
@@ -257,12 +261,14 @@ void report(const Options& o, const bdem::Packing<double>& packing, Case& c) {
               np, nb, c.threads, median * 1e6, median * 1e9 / np, median * 1e9 / nb, np / median,
               nb / median, cpu_median * 1e6, min_cpu * 1e6);
 #if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
+  // After the warm-up (its first steps build the neighbour lists).
   const auto& t = sim.phase_times();
-  const double total = t.total();
-  if (total > 0) {
-    std::printf("# phases (share of the timed steps incl. warm-up):");
+  const auto& w = c.after_warmup;
+  if (t.steps > w.steps) {
+    const double steps = double(t.steps - w.steps);
+    std::printf("# phases (us per step after the warm-up, %.0f steps):", steps);
     for (std::size_t k = 0; k < t.seconds.size(); ++k)
-      std::printf(" %s %.1f%%", t.names[k], 100 * t.seconds[k] / total);
+      std::printf(" %s %.1f", t.names[k], 1e6 * (t.seconds[k] - w.seconds[k]) / steps);
     std::printf("\n");
   }
 #endif
@@ -294,6 +300,9 @@ int main(int argc, char** argv) try {
     const auto t0 = clock::now();
     c.sim->run(std::uint64_t(o.warmup));
     c.warm = std::chrono::duration<double>(clock::now() - t0).count();
+#if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
+    c.after_warmup = c.sim->phase_times();
+#endif
   }
   for (long r = 0; r < o.repeat; ++r)
     for (std::size_t k = 0; k < cases.size(); ++k) {
