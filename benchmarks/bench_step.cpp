@@ -10,7 +10,9 @@
 //
 // Each of the R repeats times K consecutive steps; the median repeat is
 // reported (the machine is shared: medians, not means). Per-step cost is
-// quoted per particle-step and per bond-step (bond updates).
+// quoted per particle-step and per bond-step (bond updates). W untimed
+// steps come first (default 300), and a team with the automatic scheme
+// steps on until its trial of both schemes has chosen one.
 //   --shuffle      randomly permute the particles before bonding (what a
 //                  packing in no spatial order costs);
 //   --no-reorder   do not call Simulation::reorder_particles() (engines
@@ -155,6 +157,7 @@ struct Case {
   std::unique_ptr<bdem::CompressionRig<bdem::ConcreteSimulation>> rig;
   bool reordered = false;
   double warm = 0;
+  long warm_steps = 0;
   std::vector<double> per_step, cpu_per_step;
 #if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
   bdem::PhaseTimes after_warmup;  // (the phases of the timed and settling steps are the rest)
@@ -251,7 +254,7 @@ void report(const Options& o, const bdem::Packing<double>& packing, Case& c) {
                                                                       : " (trial running)";
 #endif
   std::printf("# threads %d, scheme %s, bond kernel lanes %u, flags: %s, warm-up %ld steps in %.3g s\n",
-              c.threads, scheme.c_str(), lanes, BDEM_CXX_FLAGS, o.warmup, c.warm);
+              c.threads, scheme.c_str(), lanes, BDEM_CXX_FLAGS, c.warm_steps, c.warm);
   std::printf("# repeats (us/step):");
   for (double v : c.per_step) std::printf(" %.1f", v * 1e6);
   std::printf("\n");
@@ -299,6 +302,16 @@ int main(int argc, char** argv) try {
     use_threads(c.threads);
     const auto t0 = clock::now();
     c.sim->run(std::uint64_t(o.warmup));
+    c.warm_steps = o.warmup;
+#if defined(BDEM_SIMULATION_HAS_VECTOR_WIDTH)
+    // A team's automatic choice tries both schemes over its first 96 team
+    // steps: the timed steps are those of the scheme it keeps. (Capped, in
+    // case the sample is too small for a team and no trial runs.)
+    for (int k = 0; k < 200 && c.threads > 1 && o.scheme == "automatic" &&
+                    c.sim->team_scheme_chosen() == bdem::ForceScheme::automatic;
+         ++k, ++c.warm_steps)
+      c.sim->run(1);
+#endif
     c.warm = std::chrono::duration<double>(clock::now() - t0).count();
 #if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
     c.after_warmup = c.sim->phase_times();
