@@ -16,13 +16,9 @@ work=${WORK:-out/bench_step_versions}
 mkdir -p "$work" out/packing-cache
 
 # The earlier engine's bench_step, built from a worktree of its commit.
-src="$work/src-$old"
-if [ ! -d "$src" ]; then git worktree add -f --detach "$src" "$old" > /dev/null; fi
-cmake -S "$src" -B "$work/build-$old" -DCMAKE_BUILD_TYPE=Release -DBDEM_BUILD_TESTS=OFF \
-      -DBDEM_BUILD_EXAMPLES=OFF > /dev/null
-cmake --build "$work/build-$old" -j "$(nproc)" --target bench_step > /dev/null
-cmake --preset release > /dev/null
-cmake --build --preset release -j "$(nproc)" --target bench_step > /dev/null
+source benchmarks/build_versions.sh
+build_at_commit "$old" "$work/src-$old" "$work/build-$old" bench_step -DBDEM_BUILD_EXAMPLES=OFF
+build_here bench_step
 
 old_bin="$work/build-$old/benchmarks/bench_step"
 new_bin=build/release/benchmarks/bench_step

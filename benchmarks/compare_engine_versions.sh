@@ -17,12 +17,9 @@ mkdir -p "$work"
 root=$(pwd)
 
 # The earlier engine, built from a worktree of its commit.
-if [ ! -d "$work/old-src" ]; then git worktree add -f --detach "$work/old-src" "$old" > /dev/null; fi
-cmake -S "$work/old-src" -B "$work/old-build" -DCMAKE_BUILD_TYPE=Release -DBDEM_BUILD_TESTS=OFF \
-      -DBDEM_BUILD_BENCHMARKS=OFF > /dev/null
-cmake --build "$work/old-build" -j "$(nproc)" --target cyclic_compression > /dev/null
-cmake --preset release > /dev/null
-cmake --build --preset release -j "$(nproc)" --target cyclic_compression > /dev/null
+source benchmarks/build_versions.sh
+build_at_commit "$old" "$work/old-src" "$work/old-build" cyclic_compression -DBDEM_BUILD_BENCHMARKS=OFF
+build_here cyclic_compression
 
 python3 - "$root" "$work/config.json" <<'PY'
 import json, sys
