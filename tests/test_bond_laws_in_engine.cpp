@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 using namespace bdem;
@@ -153,7 +154,7 @@ void compression_loop(double beta_p) {
   P.velocity[2] = Vec3<double>(-V, 0, 0);
   while (shortening() < u1) { sim.step(); load.push_back({shortening(), weak_force()}); }
   const double f_un = weak_force();
-  const double kappa = sim.bonds().state[weak_bond()].kappa_c;
+  const double kappa = std::as_const(sim).bonds().state[weak_bond()].kappa_c;
   // Unload to (near) zero force.
   P.velocity[2] = Vec3<double>(V, 0, 0);
   while (weak_force() > 1e-3 * f_un) { sim.step(); unload.push_back({shortening(), weak_force()}); }
@@ -188,12 +189,12 @@ void compression_loop(double beta_p) {
   CHECK_REL(f_at_u1, f_un, 0.02);
   // Back on the envelope past u1 (quasi-static: the weak bond's stress is
   // its envelope at its current kappa).
-  const double kappa2 = sim.bonds().state[weak_bond()].kappa_c;
+  const double kappa2 = std::as_const(sim).bonds().state[weak_bond()].kappa_c;
   CHECK(kappa2 > kappa);
   CHECK_REL(weak_force(), Law::compression_envelope(ab, kappa2) * area, 0.02);
   // The strong bond stayed elastic; the weak one softened but is intact.
   for (std::size_t b = 0; b < sim.bonds().size(); ++b) {
-    if (sim.bonds().pair[b] == weak) CHECK(sim.bonds().state[b].D_c > 0.2);
+    if (std::as_const(sim).bonds().pair[b] == weak) CHECK(std::as_const(sim).bonds().state[b].D_c > 0.2);
     else CHECK(sim.bonds().damage[b] == 0.0);
   }
 }

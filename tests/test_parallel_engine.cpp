@@ -93,7 +93,7 @@ Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vec
   o.stress = rig.stress();
   o.active = sim.active_contacts();
   const auto& bonds = std::as_const(sim).bonds();
-  o.bond_state = bonds.state;
+  for (std::size_t b = 0; b < bonds.size(); ++b) o.bond_state.push_back(bonds.state[b]);
   o.bond_shear = bonds.shear_displacement;
   o.bond_damage = bonds.damage;
   o.bond_normal_force = bonds.normal_force;
@@ -334,18 +334,22 @@ void renumber_turns_direction_dependent_state() {
   BondStore<double, CyclicDamageBond<double>::State> store;
   store.add(0, 1, 0, 1e-3, 1e-6, 0.4);
   store.shear_displacement[0] = Vec3<double>(1e-6, -2e-6, 0);
-  store.state[0].gamma_p[0] = 3e-4;
-  store.state[0].gamma_p[1] = -1e-4;
-  store.state[0].kappa_s = 5e-4;
+  auto s = CyclicDamageBond<double>::State{};
+  s.gamma_p[0] = 3e-4;
+  s.gamma_p[1] = -1e-4;
+  s.kappa_s = 5e-4;
+  s.kappa_t = 2e-4;
+  store.state[0] = s;
+  const auto& states = std::as_const(store).state;  // (reads: whole states)
   store.renumber({1, 0});  // particle 0 becomes 1 and 1 becomes 0
   CHECK(store.i[0] == 0 && store.j[0] == 1);
   CHECK(store.shear_displacement[0] == Vec3<double>(-1e-6, 2e-6, 0));
-  CHECK(store.state[0].gamma_p[0] == -3e-4 && store.state[0].gamma_p[1] == 1e-4 &&
-        store.state[0].gamma_p[2] == 0);
-  CHECK(store.state[0].kappa_s == 5e-4);  // magnitudes stay
+  CHECK(states[0].gamma_p[0] == -3e-4 && states[0].gamma_p[1] == 1e-4 &&
+        states[0].gamma_p[2] == 0);
+  CHECK(states[0].kappa_s == 5e-4 && states[0].kappa_t == 2e-4);  // magnitudes stay
   CHECK_NEAR(store.branch_i[0], 0.6, 1e-15);
   store.renumber({0, 1});  // identity: nothing turns
-  CHECK(store.state[0].gamma_p[0] == -3e-4);
+  CHECK(states[0].gamma_p[0] == -3e-4);
 }
 
 }  // namespace

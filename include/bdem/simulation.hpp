@@ -864,7 +864,7 @@ private:
     const S* const area_of = B.area.data();
     const S* const branch = B.branch_i.data();
     Vec3<S>* const shear = B.shear_displacement.data();
-    auto* const state = B.state.data();
+    auto* const lane_state = lane_rows(B.state);  // (the hot part of a split state)
     S* const normal_force = B.normal_force.data();
     S* const damage = B.damage.data();
     const auto* const params_of = bond_params_.data();
@@ -935,7 +935,8 @@ private:
       advance_shear_displacement(u, f, w[i], w[j], dt);
       const S l0 = length0[b];
       BondStrain<S> e{(f.distance - l0) / l0, u / l0};
-      const BondStress<S> s = BondLawType::respond(params_of[pair[b]], state[b], e);
+      const BondStress<S> s = with_state(
+          B.state, b, [&](auto& state) { return BondLawType::respond(params_of[pair[b]], state, e); });
       const S area = area_of[b];
       const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
       finish(b, e.shear * l0, force_j.dot(f.relative_velocity), s.normal * area, s.damage, e.normal,
@@ -962,13 +963,15 @@ private:
           if (!list) prefetch_bond_rows(B, k + bond_prefetch_distance, Pass);
           batch_kernels_.kinematics(in, k, n, t);
           const unsigned by_law =
-              law_lanes_ ? law_lanes_(law_lanes_table_, pair, state, list, k, n, t) : (1u << n) - 1;
+              law_lanes_ ? law_lanes_(law_lanes_table_, pair, lane_state, list, k, n, t) : (1u << n) - 1;
           for (std::size_t q = 0; q < n; ++q) {
             failure[q] = BondFailure::none;
             if (!(by_law & (1u << q))) continue;
             const std::size_t c = bond_at(k + q);
             BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
-            const BondStress<S> st = BondLawType::respond(params_of[pair[c]], state[c], e);
+            const BondStress<S> st = with_state(B.state, c, [&](auto& state) {
+              return BondLawType::respond(params_of[pair[c]], state, e);
+            });
             t.stress_normal[q] = st.normal;
             t.damage[q] = st.damage;
             failure[q] = st.failure;
@@ -1017,7 +1020,7 @@ private:
     prefetch_rows<m>(B.area.data() + first);
     prefetch_rows<m>(B.branch_i.data() + first);
     prefetch_rows<m, true>(B.shear_displacement.data() + first);
-    prefetch_rows<m, true>(B.state.data() + first);
+    prefetch_rows<m, true>(lane_rows(B.state) + first);  // (a split state's cold part: rarely read)
     if (pass == BondPass::ghost) return;  // (outputs stay with the owner)
     prefetch_rows<m, true>(B.normal_force.data() + first);
     prefetch_rows<m, true>(B.damage.data() + first);

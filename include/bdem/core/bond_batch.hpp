@@ -13,6 +13,7 @@
 // independent chains to overlap. On the VM of docs/PERFORMANCE.md a
 // division plus a square root costs the same time at 2, 4 and 8 lanes.
 #include <bdem/core/error.hpp>
+#include <bdem/core/law_state_column.hpp>
 #include <bdem/core/lanes.hpp>
 #include <bdem/core/pair_kinematics.hpp>
 #include <bdem/core/phase_table.hpp>
@@ -169,13 +170,14 @@ BDEM_BOND_BATCH_KERNELS(8, "avx512f")
 // and kernel(width, table): a function that, for slots 0 .. n of a batch of
 // bonds b .. b + n (or list[b .. b + n)) with the strains of the
 // kinematics, writes stress_normal, stress_shear and damage and the state
-// of the bonds it evaluates, and returns the slots it did not evaluate
+// rows of the bonds it evaluates (LaneRow: the hot part of a split state,
+// core/law_state_column.hpp), and returns the slots it did not evaluate
 // (bit q: slot q), which the caller passes to the scalar respond(). It must do the scalar operations bit for bit;
 // nullptr when it cannot serve these parameters or this width.
 template <class Law>
 struct BondLawLanes {
   struct Table {};
-  using Kernel = unsigned (*)(const Table&, const PairIndex* pair, typename Law::State* state,
+  using Kernel = unsigned (*)(const Table&, const PairIndex* pair, LaneRow<typename Law::State>* state,
                               const Index* list, std::size_t b, std::size_t n, BondBatch& t);
   template <class Params>
   static Table table(const std::vector<Params>&) {

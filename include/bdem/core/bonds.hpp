@@ -2,6 +2,7 @@
 // Structure-of-arrays store of cohesive bonds (MODEL.md 2.2) with the law's
 // history per bond. Broken bonds are compacted out; their records are kept
 // for crack output.
+#include <bdem/core/law_state_column.hpp>
 #include <bdem/core/phase_table.hpp>
 #include <bdem/core/vector.hpp>
 #include <bdem/laws/concepts.hpp>
@@ -37,6 +38,7 @@ class BondStore {
 public:
   using Scalar = S;
   using LawState = State;
+  using StateColumn = LawStateColumn<State>;
 
   std::vector<Index> id;              // stable identity (creation order), survives compaction
   std::vector<Index> i, j;            // particle indices, i < j
@@ -45,7 +47,7 @@ public:
   std::vector<S> area;                // A = pi r_b^2
   std::vector<S> branch_i;            // fraction of |d| from x_i to the contact point
   Vec3Column<S> shear_displacement;   // u_s, tangent to the current normal
-  std::vector<State> state;           // law history
+  StateColumn state;                  // law history (core/law_state_column.hpp)
   // Last response, for output (not history).
   std::vector<S> normal_force;        // sigma_n A, positive in tension
   std::vector<S> damage;
@@ -159,7 +161,8 @@ public:
         std::swap(a, c);
         branch_i[b] = S(1) - branch_i[b];
         shear_displacement[b] = -shear_displacement[b];
-        if constexpr (requires(State& st) { st.reverse_direction(); }) state[b].reverse_direction();
+        if constexpr (requires(State& st) { st.reverse_direction(); })
+          with_state(state, b, [](State& st) { st.reverse_direction(); });
       }
       i[b] = a;
       j[b] = c;

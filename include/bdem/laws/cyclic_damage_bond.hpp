@@ -93,16 +93,22 @@ public:
   // the plastic shear strain vector (net slip, in the frame of the shear
   // strain; not turned with the bond, docs/BOND-LAWS.md). D_*: damages,
   // kept so that the hot path evaluates no transcendental unless a kappa
-  // grows.
-  struct State {
-    S kappa_t = S(0), kappa_c = S(0), kappa_s = S(0), slip = S(0);
+  // grows. Two parts (core/law_state_column.hpp): what the vector path
+  // reads on every step, and what only the scalar path does (slip).
+  struct Hot {
+    S kappa_t = S(0), kappa_c = S(0);
     S D_t = S(0), D_c = S(0), D_s = S(0);
+  };
+  struct Cold {
+    S kappa_s = S(0), slip = S(0);
     S gamma_p[3] = {S(0), S(0), S(0)};
+  };
+  struct State : Hot, Cold {
 
     // The bond's ends were swapped (BondStore::renumber): the net slip,
     // measured like the shear displacement from i to j, turns round.
     void reverse_direction() {
-      for (S& g : gamma_p) g = -g;
+      for (S& g : this->gamma_p) g = -g;
     }
   };
 

@@ -26,7 +26,7 @@ namespace bdem {
 template <>
 struct BondLawLanes<CyclicDamageBond<double>> {
   using Law = CyclicDamageBond<double>;
-  using State = Law::State;
+  using Hot = Law::State::Hot;  // the part of the state the lanes read (law_state_column.hpp)
   static constexpr std::size_t max_pairs = 8;  // one 8-lane register per constant
   // Per-pair constants as respond() computes them (the same operations, so
   // the same bits), padded to 8 entries.
@@ -37,7 +37,7 @@ struct BondLawLanes<CyclicDamageBond<double>> {
                        eps_c0[max_pairs] = {}, beta_p[max_pairs] = {};
     bool usable = false;
   };
-  using Kernel = unsigned (*)(const Table&, const PairIndex* pair, State* state, const Index* list,
+  using Kernel = unsigned (*)(const Table&, const PairIndex* pair, Hot* state, const Index* list,
                               std::size_t b, std::size_t n, BondBatch& t);
 
   static Table table(const std::vector<Law::Params>& params) {
@@ -70,10 +70,10 @@ struct BondLawLanes<CyclicDamageBond<double>> {
 template <class L>
 inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<double>>::Table& tab,
                                          const PairIndex* pair,
-                                         CyclicDamageBond<double>::State* state,
+                                         CyclicDamageBond<double>::State::Hot* state,
                                          const Index* list, std::size_t b, std::size_t n,
                                          BondBatch& t) {
-  using State = CyclicDamageBond<double>::State;
+  using Hot = CyclicDamageBond<double>::State::Hot;
   constexpr int W = L::width;
   unsigned scalar = 0;
   for (std::size_t q = 0; q < n; q += W) {
@@ -87,11 +87,10 @@ inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<dou
                                      : L::slots([&](int l) { return std::int64_t(pair[c[l]]); });
     const unsigned valid = n - q >= std::size_t(W) ? (1u << W) - 1 : (1u << (n - q)) - 1;
     auto field = [&](const double* column) { return L::lookup(column, pi); };
-    auto from_state = [&](double State::*m) { return L::make([&](int l) { return state[c[l]].*m; }); };
+    auto from_state = [&](double Hot::*m) { return L::make([&](int l) { return state[c[l]].*m; }); };
     const L E = field(tab.E), zero = L::broadcast(0.0), one = L::broadcast(1.0);
-    const L kappa_t = from_state(&State::kappa_t), kappa_c = from_state(&State::kappa_c);
-    const L D_t = from_state(&State::D_t), D_c = from_state(&State::D_c),
-            D_s = from_state(&State::D_s);
+    const L kappa_t = from_state(&Hot::kappa_t), kappa_c = from_state(&Hot::kappa_c);
+    const L D_t = from_state(&Hot::D_t), D_c = from_state(&Hot::D_c), D_s = from_state(&Hot::D_s);
     const L eps = L::load(&t.strain_normal[q]);
     // (beta_p = 0: no plastic offsets; the other lanes go to respond())
     const L ept = zero, epc = zero, offset = ept - epc;
@@ -141,7 +140,8 @@ inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<dou
   BDEM_LANES_KERNEL(isa)                                                                          \
   inline unsigned cyclic_damage_bond_lanes_##W(                                                   \
       const BondLawLanes<CyclicDamageBond<double>>::Table& tab, const PairIndex* pair,            \
-      CyclicDamageBond<double>::State* state, const Index* list, std::size_t b, std::size_t n,    \
+      CyclicDamageBond<double>::State::Hot* state, const Index* list, std::size_t b,              \
+      std::size_t n,                                                                              \
       BondBatch& t) {                                                                             \
     return cyclic_damage_bond_lanes<Lanes<W>>(tab, pair, state, list, b, n, t);                   \
   }
