@@ -12,6 +12,7 @@
 // is bit-identical for any thread count, and a loop too small to share
 // runs without entering OpenMP.
 #include <bdem/core/parallel.hpp>
+#include <bdem/core/prefetch.hpp>
 #include <bdem/integrate/concepts.hpp>
 
 #include <algorithm>
@@ -46,6 +47,9 @@ inline S cundall_estimate(S f, S v, S q, S m, S alpha) {
     return cundall(f, v + q / m, alpha);
   return f - std::copysign(alpha * std::abs(f), a);
 }
+
+// How far ahead (particles) the vector update hints its rows.
+inline constexpr std::size_t leapfrog_prefetch_distance = 64;
 
 #if defined(BDEM_HAS_LANES)
 #pragma GCC diagnostic push
@@ -92,7 +96,20 @@ inline std::size_t leapfrog_lanes(ParticleStore<double>& p, double dt,
   };
   auto dot = [](const L* a, const L* b) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; };
   std::size_t i = b0;
+  const std::size_t n = p.size();
   for (; i + W <= b1; i += W) {
+    // The rows leapfrog_prefetch_distance ahead, as the bond pass does
+    // (core/prefetch.hpp): seven streams at once outrun the hardware's
+    // prefetcher once the particles leave the cache.
+    if (const std::size_t a = i + leapfrog_prefetch_distance; a + W <= n) {
+      prefetch_rows<W>(force + a);
+      prefetch_rows<W>(torque + a);
+      prefetch_rows<W, true>(velocity + a);
+      prefetch_rows<W, true>(spin + a);
+      prefetch_rows<W, true>(position + a);
+      prefetch_rows<W>(mass + a);
+      prefetch_rows<W>(inertia + a);
+    }
     auto column = [&](const Vec3<double>* a, int c) { return L::make([&](int l) { return a[i + l][c]; }); };
     const L m = L::make([&](int l) { return mass[i + l]; });
     const L I = L::make([&](int l) { return inertia[i + l]; });
