@@ -960,7 +960,10 @@ private:
         };
         while (k < b1) {
           const std::size_t n = std::min(BondBatch::size, b1 - k);
-          if (!list) prefetch_bond_rows(B, k + bond_prefetch_distance, Pass);
+          if (!list) {
+            prefetch_bond_rows(B, k + bond_prefetch_distance, Pass);
+            prefetch_bond_partners(B, k + BondBatch::size, Pass);
+          }
           batch_kernels_.kinematics(in, k, n, t);
           const unsigned by_law =
               law_lanes_ ? law_lanes_(law_lanes_table_, pair, lane_state, list, k, n, t) : (1u << n) - 1;
@@ -1029,6 +1032,30 @@ private:
     prefetch_rows<m, true>(bond_force_.data() + first);
     prefetch_rows<m, true>(bond_torque_i_.data() + first);
     prefetch_rows<m, true>(bond_torque_j_.data() + first);
+  }
+
+  // The particles j of the next batch (their i are this batch's, or the
+  // next ones in order): positions, velocities and spins, and for writing
+  // the force and torque the pass adds to. The j of a bond may lie
+  // anywhere ahead of i along the space-filling curve (at 1e6 particles
+  // one bond in eight reaches more than 4,096 particles ahead), out of the
+  // hardware prefetcher's reach. One batch ahead: the bond rows are
+  // already in the cache then (prefetch_bond_rows); 8 to 48 rows gave the
+  // same (docs/PERFORMANCE.md, section 2.11).
+  void prefetch_bond_partners(const Bonds& B, std::size_t first, BondPass pass) {
+    constexpr std::size_t m = BondBatch::size;
+    if (first + m > B.size()) return;
+    const Index* const bj = B.j.data() + first;
+    const auto& P = particles_;
+    for (std::size_t q = 0; q < m; ++q) {
+      const Index j = bj[q];
+      prefetch_row(P.position.data() + j);
+      prefetch_row(P.velocity.data() + j);
+      prefetch_row(P.spin.data() + j);
+      if (pass == BondPass::arrays) continue;  // (forces go to the bond's own rows)
+      prefetch_row<true>(P.force.data() + j);
+      prefetch_row<true>(P.torque.data() + j);
+    }
   }
 
   // Records the broken bonds (bond order), frees their contact candidates.

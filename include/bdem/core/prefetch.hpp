@@ -28,4 +28,18 @@ inline void prefetch_rows([[maybe_unused]] const T* p) {
 #endif
 }
 
+// Hints the one or two cache lines that the row *p spans: a row of a
+// column read at random, e.g. a particle by index (a 24-byte row spans two
+// lines one time in four; the second hint gained 6-7 % at 1e5 and 1e6
+// particles, docs/PERFORMANCE.md, section 2.11).
+template <bool ForWrite = false, class T>
+inline void prefetch_row([[maybe_unused]] const T* p) {
+  static_assert(sizeof(T) <= cache_line);
+#if defined(__GNUC__)
+  const char* const begin = reinterpret_cast<const char*>(p);
+  __builtin_prefetch(begin, ForWrite ? 1 : 0, 3);
+  __builtin_prefetch(begin + sizeof(T) - 1, ForWrite ? 1 : 0, 3);  // (the same line, mostly)
+#endif
+}
+
 }  // namespace bdem
