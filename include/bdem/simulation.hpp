@@ -955,6 +955,7 @@ private:
         const BondBatchInput in{bi, bj, x, v, w, branch, length0, shear, dt, list};
         BondBatch t;
         BondFailure failure[BondBatch::size];
+        const bool prefetch_partners = P.size() >= partner_prefetch_min_particles;
         auto column = [&](const double (&a)[3][BondBatch::size], std::size_t q) {
           return Vec3<S>(a[0][q], a[1][q], a[2][q]);
         };
@@ -962,7 +963,7 @@ private:
           const std::size_t n = std::min(BondBatch::size, b1 - k);
           if (!list) {
             prefetch_bond_rows(B, k + bond_prefetch_distance, Pass);
-            prefetch_bond_partners(B, k + BondBatch::size, Pass);
+            if (prefetch_partners) prefetch_bond_partners(B, k + BondBatch::size, Pass);
           }
           batch_kernels_.kinematics(in, k, n, t);
           const unsigned by_law =
@@ -1006,6 +1007,13 @@ private:
     partial[0] = S(0);
     partial[1] = work;
   }
+
+  // From this many particles on, the bond pass prefetches its j particles
+  // (prefetch_bond_partners). Below, their rows (120 bytes each in the five
+  // columns the pass reads) stay in the cache, and the ten hints per bond
+  // cost time: 1e4 particles 5 % slower, 1e5 1.22x faster (paired in one
+  // process, docs/PERFORMANCE.md, section 2.11).
+  static constexpr std::size_t partner_prefetch_min_particles = 32768;
 
   // One batch of the store's rows, `first` on (this block's or the next
   // one's), into the cache: every column the bond pass reads, and for
