@@ -66,23 +66,34 @@ struct Outcome {
   std::vector<Sim::Bonds::LawState> bond_state;
   Vec3Column<double> bond_shear;
   std::vector<double> bond_damage, bond_normal_force;
+  std::vector<std::size_t> split_set, split_after;  // the owned pass's split (forced, at the end)
 };
 
+// split_fraction > 0: the owned pass starts with that share of the bond
+// blocks on thread 0 (Simulation::set_owned_split); rebalance: whether the
+// team may move it.
 Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vector_width = 0,
-              double strain_rate = 60) {
+              double strain_rate = 60, double split_fraction = 0, bool rebalance = true) {
   set_threads(threads);
   const ConcreteParameters model;
   SimulationSettings<double> ss;
   ss.local_damping = 0.3;
   ss.force_scheme = scheme;
   ss.vector_width = vector_width;
+  ss.team_rebalance = rebalance;
   Sim sim(concrete_particles(sample(), model), make_concrete_table(model), ss);
   sim.create_bonds(model.bonding);
+  Outcome o;
+  if (split_fraction > 0) {
+    const std::size_t blocks = block_count(std::as_const(sim).bonds().size());
+    o.split_set = {0, std::max<std::size_t>(1, std::size_t(double(blocks) * split_fraction)), blocks};
+    sim.set_owned_split(o.split_set);
+  }
   RigSettings<double> rs;
   rs.strain_rate = strain_rate;  // 60 /s: the sample cracks within a few thousand steps
   CompressionRig<Sim> rig(sim, Protocol::monotonic(0.02), rs, model.platen);
   sim.run(steps);
-  Outcome o;
+  o.split_after = sim.owned_split();
   o.particles = sim.particles();
   o.energy = sim.energy();
   o.broken = sim.bonds().broken;
@@ -155,6 +166,27 @@ void thread_count_independence() {
   const Outcome slow_chosen = crush(2, ForceScheme::automatic, trial, 0, 3);
   CHECK(slow_direct.broken.empty());
   CHECK(same(slow_direct, slow_chosen));
+}
+
+// The owned pass's split of the bonds between the threads changes no
+// result: a lopsided one kept (thread 0 a sixth of the bond blocks), and
+// one the team moves (it gives thread 1 five times the work, so the
+// measured times move it within the first rebalance rounds).
+void owned_split_independence() {
+  const std::uint64_t steps = 2500;
+  const Outcome direct = crush(1, ForceScheme::direct, steps);
+  const Outcome kept = crush(2, ForceScheme::owned, steps, 0, 60, 1.0 / 6, false);
+  CHECK(same(direct, kept));
+  CHECK(kept.split_set.size() == 3);
+  const std::uint64_t short_run = 300;  // (no bond breaks: the split stays valid)
+  const Outcome slow_direct = crush(1, ForceScheme::direct, short_run, 0, 3);
+  const Outcome moved = crush(2, ForceScheme::owned, short_run, 0, 3, 1.0 / 6, true);
+  CHECK(slow_direct.broken.empty());
+  CHECK(same(slow_direct, moved));
+  std::printf("owned split: set {%zu %zu %zu}, after %zu steps {%zu %zu %zu}\n", moved.split_set[0],
+              moved.split_set[1], moved.split_set[2], std::size_t(short_run), moved.split_after[0],
+              moved.split_after[1], moved.split_after[2]);
+  CHECK(moved.split_after.size() == 3 && moved.split_after[1] > moved.split_set[1]);
 }
 
 // The bond kernel's vector widths (core/bond_batch.hpp) give the same bits
@@ -356,6 +388,7 @@ void renumber_turns_direction_dependent_state() {
 
 int main() {
   thread_count_independence();
+  owned_split_independence();
   vector_width_independence();
   platen_scan();
   reorder_invariance();

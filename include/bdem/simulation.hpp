@@ -117,6 +117,11 @@ struct SimulationSettings {
   S reorder_distance = S(0);
   SpaceFillingCurve curve = SpaceFillingCurve::hilbert;
   ForceScheme force_scheme = ForceScheme::automatic;
+  // The owned pass of a team moves its split of the bonds between threads
+  // towards equal times, from the threads' measured times (a slower core,
+  // the ghost bonds); the split changes no result. false: the split by
+  // particle blocks only (docs/PERFORMANCE.md, section 2.12).
+  bool team_rebalance = true;
   // Quasi-static tools (docs/PERFORMANCE.md, "Fewer steps"):
   // time_step_target > 0: per-particle mass scaling ("density scaling") at
   // the first time-step choice: every particle whose own critical step
@@ -233,6 +238,19 @@ public:
   // The team scheme settings.force_scheme = automatic chose (gather or
   // owned; automatic until the trial of the first team steps has ended).
   ForceScheme team_scheme_chosen() const { return team_choice_; }
+
+  // The bond-block boundaries of the owned pass (threads + 1 entries,
+  // ascending from 0 to the number of bond blocks, block_count(bonds)):
+  // thread t evaluates blocks [split[t], split[t + 1]) as their owner and
+  // owns the particles from the i of its first bond on. Empty: the split
+  // by particle blocks. The team moves it unless settings().team_rebalance
+  // is false; a split that does not fit the bonds is dropped. For tests
+  // and experiments (the results do not depend on it).
+  void set_owned_split(std::vector<std::size_t> split) {
+    owned_split_ = std::move(split);
+    team_routes_valid_ = false;
+  }
+  const std::vector<std::size_t>& owned_split() const { return owned_split_; }
 
   // Lanes of the bond kernel in use (settings.vector_width resolved).
   unsigned vector_width() const { return batch_kernels_.width; }
@@ -1300,8 +1318,17 @@ private:
   // every block writes its own outputs and partial sums.
   struct TeamShare {
     std::array<std::size_t, 2> particle_blocks{}, bond_blocks{}, contact_blocks{};
+    std::array<std::size_t, 2> owned_particles{};  // the owned pass: forces t adds
   };
-  void share_blocks(int threads, std::size_t particle_blocks, std::size_t contact_blocks) {
+  bool owned_split_fits(std::size_t threads, std::size_t bond_blocks) const {
+    const auto& q = owned_split_;
+    if (q.size() != threads + 1 || q.front() != 0 || q.back() != bond_blocks) return false;
+    for (std::size_t t = 0; t < threads; ++t)
+      if (q[t + 1] <= q[t]) return false;
+    return true;
+  }
+  void share_blocks(int threads, std::size_t particle_blocks, std::size_t contact_blocks,
+                    bool owned_pass) {
     const std::size_t T = std::size_t(threads);
     team_share_.assign(T, TeamShare{});
     // First block of an interaction list whose first item's particle i is
@@ -1335,7 +1362,71 @@ private:
       }
       share.bond_blocks[1] = b;
       share.contact_blocks[1] = c;
+      share.owned_particles = {std::min(particles_.size(), share.particle_blocks[0] * reduction_block),
+                               std::min(particles_.size(), share.particle_blocks[1] * reduction_block)};
     }
+    if (!owned_pass) return;
+    if (!owned_split_fits(T, bond_blocks)) {
+      owned_split_.assign(T + 1, 0);
+      for (std::size_t t = 0; t < T; ++t) owned_split_[t + 1] = team_share_[t].bond_blocks[1];
+      if (!owned_split_fits(T, bond_blocks)) {  // (fewer bond blocks than threads)
+        owned_split_.clear();
+        return;
+      }
+    }
+    // The moved split: t owns the particles from the i of its first bond.
+    for (std::size_t t = 0; t < T; ++t) {
+      TeamShare& share = team_share_[t];
+      share.bond_blocks = {owned_split_[t], owned_split_[t + 1]};
+      auto first_i = [&](std::size_t block) {
+        return block >= bond_blocks ? particles_.size() : std::size_t(bonds_.i[block * reduction_block]);
+      };
+      share.owned_particles = {t == 0 ? 0 : first_i(owned_split_[t]),
+                               t + 1 == T ? particles_.size() : first_i(owned_split_[t + 1])};
+    }
+  }
+
+  // After an owned step: every owned_rebalance_interval such steps, the
+  // split moves so that each thread's share of the rows (its bonds and
+  // ghosts) matches its measured speed, when the slowest thread took
+  // owned_rebalance_threshold longer than the mean. Ghost counts change
+  // with the split; the next rounds correct what this one misjudged.
+  static constexpr std::uint32_t owned_rebalance_interval = 64;
+  static constexpr double owned_rebalance_threshold = 0.04;
+  void rebalance_owned_split(std::size_t threads) {
+    if (!settings_.team_rebalance || ++owned_busy_steps_ < owned_rebalance_interval) return;
+    owned_busy_steps_ = 0;
+    const std::size_t T = threads, bond_blocks = block_count(bonds_.size());
+    std::vector<double> busy(owned_busy_.begin(), owned_busy_.begin() + std::ptrdiff_t(T));
+    std::fill(owned_busy_.begin(), owned_busy_.end(), 0.0);
+    if (!owned_split_fits(T, bond_blocks) || team_routes_.size() != T) return;
+    double mean = 0, slowest = 0;
+    for (double b : busy) {
+      mean += b / double(T);
+      slowest = std::max(slowest, b);
+    }
+    if (!(mean > 0) || slowest < (1 + owned_rebalance_threshold) * mean) return;
+    std::vector<double> rows(T), ghosts(T), speed(T);
+    double total = 0, speeds = 0;
+    for (std::size_t t = 0; t < T; ++t) {
+      const TeamRoutes& r = team_routes_[t];
+      ghosts[t] = double(r.before.size() + r.after.size());
+      rows[t] = double(r.bonds[1] - r.bonds[0]) + ghosts[t];
+      speed[t] = rows[t] / std::max(busy[t], 1e-12);
+      total += rows[t];
+      speeds += speed[t];
+    }
+    std::vector<std::size_t> split(T + 1, 0);
+    double owned_rows = 0;
+    for (std::size_t t = 0; t + 1 < T; ++t) {
+      owned_rows += std::max(0.0, total * speed[t] / speeds - ghosts[t]);
+      const auto block = std::size_t(std::lround(owned_rows / double(reduction_block)));
+      split[t + 1] = std::clamp(block, split[t] + 1, bond_blocks - (T - 1 - t));
+    }
+    split[T] = bond_blocks;
+    if (split == owned_split_) return;
+    owned_split_ = std::move(split);
+    team_routes_valid_ = false;
   }
 
   // The owned pass (ForceScheme::owned): thread t owns the particles of its
@@ -1361,11 +1452,12 @@ private:
     Bonds ghosts_before, ghosts_after;
   };
   void route_bonds(std::size_t threads) {
-    const std::size_t n = particles_.size(), nb = bonds_.size();
+    const std::size_t nb = bonds_.size();
     bool valid = team_routes_valid_ && team_routes_.size() == threads;
     for (std::size_t t = 0; valid && t < threads; ++t) {
       const TeamShare& share = team_share_[t];
-      valid = team_routes_[t].particles[0] == std::min(n, share.particle_blocks[0] * reduction_block) &&
+      valid = team_routes_[t].particles[0] == share.owned_particles[0] &&
+              team_routes_[t].particles[1] == share.owned_particles[1] &&
               team_routes_[t].bonds[0] == std::min(nb, share.bond_blocks[0] * reduction_block) &&
               team_routes_[t].bonds[1] == std::min(nb, share.bond_blocks[1] * reduction_block);
     }
@@ -1381,8 +1473,8 @@ private:
     for (std::size_t t = 0; t < threads; ++t) {
       TeamRoutes& r = team_routes_[t];
       const TeamShare& share = team_share_[t];
-      r.particles[0] = std::min(n, share.particle_blocks[0] * reduction_block);
-      r.particles[1] = std::min(n, share.particle_blocks[1] * reduction_block);
+      r.particles[0] = share.owned_particles[0];
+      r.particles[1] = share.owned_particles[1];
       r.bonds[0] = std::min(nb, share.bond_blocks[0] * reduction_block);
       r.bonds[1] = std::min(nb, share.bond_blocks[1] * reduction_block);
     }
@@ -1474,8 +1566,11 @@ private:
     const std::size_t contact_blocks = block_count(active_.size());
     integrator_partial_.resize(4 * particle_blocks);
     breakages_.clear();
-    if (threads > 1) share_blocks(threads, particle_blocks, contact_blocks);
-    if (owned_pass) route_bonds(std::size_t(threads));
+    if (threads > 1) share_blocks(threads, particle_blocks, contact_blocks, owned_pass);
+    if (owned_pass) {
+      if (owned_busy_.size() < std::size_t(threads)) owned_busy_.resize(std::size_t(threads), 0.0);
+      route_bonds(std::size_t(threads));
+    }
     const bool timed = clock.on();
     std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{};
     [[maybe_unused]] int broke = 0;  // set inside the OpenMP region only
@@ -1563,7 +1658,10 @@ private:
         auto& broken = team_broken_[t];
         const TeamShare& mine = team_share_[t];
         if (owned_pass) {
+          const auto busy_from = std::chrono::steady_clock::now();
           owned_bonds_and_contacts(t, broken);
+          owned_busy_[t] +=
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_from).count();
           if (!broken.empty()) {
 #pragma omp atomic write
             broke = 1;
@@ -1607,7 +1705,10 @@ private:
       }
 #endif
     }
-    if (owned_pass) ghosts_current_at_ = step_ + 1;  // (the step the ghosts are ready for)
+    if (owned_pass) {
+      ghosts_current_at_ = step_ + 1;  // (the step the ghosts are ready for)
+      rebalance_owned_split(std::size_t(threads));
+    }
     StepReport<S> report;
     if constexpr (integrator_has_blocks)
       report = IntegratorType::reduce(integrator_partial_.data(), particle_blocks);
@@ -1664,6 +1765,9 @@ private:
   std::vector<PairIndex> contact_pair_;
   bool bond_incidence_valid_ = false, contact_lists_valid_ = false, contact_incidence_valid_ = false;
   bool team_routes_valid_ = false;
+  std::vector<std::size_t> owned_split_;  // bond-block boundaries of the owned pass
+  std::vector<double> owned_busy_;        // seconds per thread in the owned pass since the last rebalance
+  std::uint32_t owned_busy_steps_ = 0;
   std::uint64_t ghosts_current_at_ = std::numeric_limits<std::uint64_t>::max();  // (TeamRoutes)
   std::vector<Boundary> boundaries_;
   std::vector<std::pair<std::uint64_t, std::function<void(const Simulation&)>>> observers_;
