@@ -189,6 +189,55 @@ void owned_split_independence() {
   CHECK(moved.split_after.size() == 3 && moved.split_after[1] > moved.split_set[1]);
 }
 
+// A team thread whose particles begin inside a block integrates them with
+// Leapfrog::advance_block's per-particle terms, added after the sums of the
+// block's first part (Simulation::integrate_run): the same particles and
+// the same block sums, bit for bit, as the whole block at once, at every
+// vector width and wherever the block is cut.
+void integrator_terms() {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  ParticleStore<double> start;
+  const std::size_t n = reduction_block;
+  for (std::size_t k = 0; k < n; ++k) {
+    start.add(Vec3<double>(unit(rng), unit(rng), unit(rng)), 1e-3 * (1.5 + unit(rng)), 2400, 0);
+    start.velocity[k] = 1e-3 * Vec3<double>(unit(rng), unit(rng), unit(rng));
+    start.spin[k] = Vec3<double>(unit(rng), unit(rng), unit(rng));
+    start.force[k] = 1e-2 * Vec3<double>(unit(rng), unit(rng), unit(rng));
+    start.torque[k] = 1e-6 * Vec3<double>(unit(rng), unit(rng), unit(rng));
+  }
+  start.velocity[5] = Vec3<double>::Zero();  // (the damping's sign at rest)
+  int compared = 0;
+  for (unsigned w : {1u, 2u, 4u, 8u}) {
+    if (!vector_width_supported(w)) continue;
+    const IntegratorSettings<double> set{0.3, Vec3<double>(0, 0, -9.81), w};
+    const double dt = 1e-6;
+    ParticleStore<double> whole = start;
+    double sums[4];
+    Leapfrog<double>::advance_block(whole, dt, set, 0, n, sums);
+    for (std::size_t cut : {std::size_t(1), std::size_t(7), std::size_t(8), std::size_t(100), n - 1}) {
+      ParticleStore<double> parts = start;
+      double head[4];
+      Leapfrog<double>::advance_block(parts, dt, set, 0, cut, head);
+      std::vector<double> terms(4 * (n - cut));
+      double untouched[4] = {-1, -1, -1, -1};
+      Leapfrog<double>::advance_block(parts, dt, set, cut, n, untouched, terms.data());
+      CHECK(untouched[0] == -1 && untouched[3] == -1);
+      for (std::size_t r = 0; r < terms.size(); r += 4) {
+        head[0] += terms[r];
+        head[1] += terms[r + 1];
+        head[2] += terms[r + 2];
+        head[3] = std::max(head[3], terms[r + 3]);
+      }
+      CHECK(std::memcmp(head, sums, sizeof sums) == 0);
+      CHECK(same_bits(parts.position, whole.position) && same_bits(parts.velocity, whole.velocity) &&
+            same_bits(parts.spin, whole.spin));
+      ++compared;
+    }
+  }
+  CHECK(compared >= 10);
+}
+
 // The bond kernel's vector widths (core/bond_batch.hpp) give the same bits
 // as the scalar code, through breakage and contacts; widths this machine
 // does not run are refused.
@@ -387,6 +436,7 @@ void renumber_turns_direction_dependent_state() {
 }  // namespace
 
 int main() {
+  integrator_terms();
   thread_count_independence();
   owned_split_independence();
   vector_width_independence();

@@ -233,6 +233,11 @@ public:
     // 1.5 us after).
     std::function<void(Simulation&, std::size_t)> prepare_parts = {};
     std::function<void(Simulation&, std::size_t, std::size_t, std::size_t)> apply_part = {};
+    // With parts: apply() after them reads and writes no particle (it sums
+    // the parts and moves the boundary). A team step whose boundaries all
+    // say so integrates without waiting for them and runs them after the
+    // integration, two synchronisations fewer per step (the same bits).
+    bool sums_only = false;
   };
 
   // The team scheme settings.force_scheme = automatic chose (gather or
@@ -1451,6 +1456,20 @@ private:
     std::vector<Index> before, after;  // rows of other threads' bonds t ghosts, in order
     Bonds ghosts_before, ghosts_after;
   };
+  // The terms of thread t's first particles (integrate_run) added to the
+  // sums of the block they belong to, after those of the threads before t.
+  void append_integrator_tail(std::size_t t) {
+    const std::vector<S>& tail = integrator_tails_[t];
+    if (tail.empty()) return;
+    S* sums = &integrator_partial_[4 * (team_share_[t].owned_particles[0] / reduction_block)];
+    for (std::size_t r = 0; r < tail.size(); r += 4) {
+      sums[0] += tail[r];
+      sums[1] += tail[r + 1];
+      sums[2] += tail[r + 2];
+      sums[3] = std::max(sums[3], tail[r + 3]);
+    }
+  }
+
   void route_bonds(std::size_t threads) {
     const std::size_t nb = bonds_.size();
     bool valid = team_routes_valid_ && team_routes_.size() == threads;
@@ -1501,6 +1520,11 @@ private:
     team_routes_valid_ = true;
   }
 
+  // advance_block(..., partial, terms): each particle's terms (integrate_run).
+  static constexpr bool integrator_has_terms = requires(
+      ParticleStore<S>& p, S dt, const IntegratorSettings<S>& set, std::size_t k, S* terms) {
+    IntegratorType::advance_block(p, dt, set, k, k, terms, terms);
+  };
   static constexpr bool integrator_has_blocks = requires(
       ParticleStore<S>& p, S dt, const IntegratorSettings<S>& set, std::size_t k, S* partial) {
     IntegratorType::advance_block(p, dt, set, k, k, partial);
@@ -1513,7 +1537,9 @@ private:
   // bonds) one thread records the breakages and evaluates the contacts
   // they free, then every particle gathers its forces, one thread runs the
   // boundaries, and the team integrates. Two barriers in a step without
-  // breakage, besides the region's own fork and join.
+  // breakage, besides the region's own fork and join; one when every
+  // boundary runs in parts and then only sums them (Boundary::sums_only):
+  // the team then integrates at once, and the sums run after the join.
   // The scheme of a team step. automatic: both run (bit-identical results)
   // in alternating rounds over the first team steps, and the one with the
   // shorter median round is kept: which is faster depends on the sample
@@ -1572,7 +1598,7 @@ private:
       route_bonds(std::size_t(threads));
     }
     const bool timed = clock.on();
-    std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{};
+    std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{}, t_gathered{};
     [[maybe_unused]] int broke = 0;  // set inside the OpenMP region only
     auto bonds = [&](std::size_t k, std::vector<Breakage>& broken) {
       bond_block<BondPass::arrays>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
@@ -1638,6 +1664,34 @@ private:
                                       std::min(n, (k + 1) * reduction_block),
                                       &integrator_partial_[4 * k]);
     };
+    // Thread t's run [p0, p1) of particles: whole blocks write their sums;
+    // a run that begins inside a block (another thread began it) keeps its
+    // particles' terms one by one, added to that block's sums in particle
+    // order after the team (append_integrator_tail): the one-thread sums.
+    auto integrate_run = [&](std::size_t t, std::size_t p0, std::size_t p1) {
+      if constexpr (integrator_has_blocks) {
+        auto& tail = integrator_tails_[t];
+        std::size_t q = p0;
+        if (q < p1 && q % reduction_block != 0) {
+          const std::size_t e = std::min(p1, (q / reduction_block + 1) * reduction_block);
+          tail.resize(4 * (e - q));
+          if constexpr (integrator_has_terms) {
+            IntegratorType::advance_block(particles_, dt_, integ, q, e, nullptr, tail.data());
+          } else {
+            for (std::size_t r = q; r < e; ++r)
+              IntegratorType::advance_block(particles_, dt_, integ, r, r + 1, &tail[4 * (r - q)]);
+          }
+          q = e;
+        }
+        while (q < p1) {
+          const std::size_t k = q / reduction_block, e = std::min(p1, (k + 1) * reduction_block);
+          IntegratorType::advance_block(particles_, dt_, integ, q, e, &integrator_partial_[4 * k]);
+          q = e;
+        }
+      }
+    };
+    if (integrator_tails_.size() < std::size_t(threads)) integrator_tails_.resize(std::size_t(threads));
+    for (auto& tail : integrator_tails_) tail.clear();
     if (threads <= 1) {
       breakages_.clear();
       for (std::size_t k = 0; k < bond_blocks; ++k) bonds(k, team_broken_[0]);
@@ -1652,6 +1706,9 @@ private:
 #ifdef _OPENMP
       for (auto& boundary : boundaries_)
         if (boundary.apply_part) boundary.prepare_parts(*this, std::size_t(threads));
+      const bool late_boundaries =
+          std::all_of(boundaries_.begin(), boundaries_.end(),
+                                      [](const Boundary& b) { return b.apply_part && b.sums_only; });
 #pragma omp parallel num_threads(threads)
       {
         const std::size_t t = std::size_t(omp_get_thread_num());
@@ -1691,20 +1748,33 @@ private:
 #pragma omp single
           breakage();
         }
-        for (std::size_t k = mine.particle_blocks[0]; k < mine.particle_blocks[1]; ++k) gather(k);
+        // The particles t gathers, scans and integrates: in the owned pass
+        // those whose forces it added (their lines are in its cache, and it
+        // reads their positions in the next step's pass), else its blocks.
+        const std::size_t p0 = owned_pass ? mine.owned_particles[0]
+                                          : std::min(n, mine.particle_blocks[0] * reduction_block);
+        const std::size_t p1 = owned_pass ? mine.owned_particles[1]
+                                          : std::min(n, mine.particle_blocks[1] * reduction_block);
+        if (owned_pass)
+          gather_block<false>(p0, p1);
+        else
+          for (std::size_t k = mine.particle_blocks[0]; k < mine.particle_blocks[1]; ++k) gather(k);
         for (auto& boundary : boundaries_)
-          if (boundary.apply_part)
-            boundary.apply_part(*this, t, std::min(n, mine.particle_blocks[0] * reduction_block),
-                                std::min(n, mine.particle_blocks[1] * reduction_block));
+          if (boundary.apply_part) boundary.apply_part(*this, t, p0, p1);
+        if (!late_boundaries) {
 #pragma omp barrier
 #pragma omp single
-        boundaries();
-        if constexpr (integrator_has_blocks) {
-          for (std::size_t k = mine.particle_blocks[0]; k < mine.particle_blocks[1]; ++k) integrate(k);
+          boundaries();
+        } else if (timed && t == 0) {
+          t_gathered = std::chrono::steady_clock::now();
         }
+        if constexpr (integrator_has_blocks) integrate_run(t, p0, p1);
       }
+      if (late_boundaries) boundaries();
 #endif
     }
+    if constexpr (integrator_has_blocks)
+      for (std::size_t t = 1; t < std::size_t(threads); ++t) append_integrator_tail(t);
     if (owned_pass) {
       ghosts_current_at_ = step_ + 1;  // (the step the ghosts are ready for)
       rebalance_owned_split(std::size_t(threads));
@@ -1719,8 +1789,13 @@ private:
       // (split put everything after t_bonds into contacts: move the
       // boundaries and the integration to their own phases.)
       const double boundary_s = std::chrono::duration<double>(t_boundaries - t_forces).count();
+      // (after t_boundaries, or, with the boundaries run last, after the
+      // gather and parts of thread 0 less the boundaries)
+      const auto now = std::chrono::steady_clock::now();
       const double rest_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_boundaries).count();
+          t_gathered != decltype(t_gathered){}
+              ? std::chrono::duration<double>(now - t_gathered).count() - boundary_s
+              : std::chrono::duration<double>(now - t_boundaries).count();
       times_.seconds[PhaseTimes::contacts] -= boundary_s + rest_s;
       times_.seconds[PhaseTimes::boundaries] += boundary_s;
       times_.seconds[PhaseTimes::integrate] += rest_s;
@@ -1755,6 +1830,7 @@ private:
   std::vector<double> scheme_trial_seconds_[2];
   std::chrono::steady_clock::time_point scheme_round_start_{};
   std::vector<S> bond_partial_, contact_energy_, integrator_partial_, strain_normal_;
+  std::vector<std::vector<S>> integrator_tails_;  // (integrate_run)
   mutable bool bond_energy_stale_ = false;
   std::vector<Index> previous_active_, freed_;
   // Gather path: per-interaction results and incidence lists.

@@ -56,11 +56,12 @@ inline constexpr std::size_t leapfrog_prefetch_distance = 64;
 #pragma GCC diagnostic ignored "-Wpsabi"  // (see pair_kinematics_lanes)
 // Leapfrog::advance_block for particles b0 .. (the largest multiple of W
 // that fits), W = L::width at a time; adds the block sums particle by
-// particle in order to sums[0..3]; returns the first particle not done.
+// particle in order to sums[0..3], or, with `terms`, writes each particle's
+// four terms to terms[4 (k - b0) ..]; returns the first particle not done.
 template <class L>
 inline std::size_t leapfrog_lanes(ParticleStore<double>& p, double dt,
                                   const IntegratorSettings<double>& set, std::size_t b0,
-                                  std::size_t b1, double (&sums)[4]) {
+                                  std::size_t b1, double (&sums)[4], double* terms) {
   constexpr int W = L::width;
   const double alpha = set.local_damping;
   Vec3<double>* const force = p.force.data();
@@ -156,11 +157,16 @@ inline std::size_t leapfrog_lanes(ParticleStore<double>& p, double dt,
     L x[3];
     for (int c = 0; c < 3; ++c) x[c] = column(position, c) + mv[c];
     scatter(position, x);
-    for (int l = 0; l < W; ++l) {
-      sums[0] += out[0][l];
-      sums[1] += out[1][l];
-      sums[2] += out[2][l];
-      sums[3] = std::max(sums[3], out[3][l]);
+    if (terms) [[unlikely]] {
+      for (int l = 0; l < W; ++l)
+        for (int c = 0; c < 4; ++c) terms[4 * (i + std::size_t(l) - b0) + std::size_t(c)] = out[c][l];
+    } else {
+      for (int l = 0; l < W; ++l) {
+        sums[0] += out[0][l];
+        sums[1] += out[1][l];
+        sums[2] += out[2][l];
+        sums[3] = std::max(sums[3], out[3][l]);
+      }
     }
   }
   return i;
@@ -168,18 +174,18 @@ inline std::size_t leapfrog_lanes(ParticleStore<double>& p, double dt,
 #pragma GCC diagnostic pop
 
 using LeapfrogKernel = std::size_t (*)(ParticleStore<double>&, double, const IntegratorSettings<double>&,
-                                       std::size_t, std::size_t, double (&)[4]);
+                                       std::size_t, std::size_t, double (&)[4], double*);
 #define BDEM_LEAPFROG_KERNEL(W, isa)                                                           \
   BDEM_LANES_KERNEL(isa)                                                                       \
   inline std::size_t leapfrog_##W(ParticleStore<double>& p, double dt,                         \
                                   const IntegratorSettings<double>& set, std::size_t b0,        \
-                                  std::size_t b1, double(&sums)[4]) {                           \
-    return leapfrog_lanes<Lanes<W>>(p, dt, set, b0, b1, sums);                                 \
+                                  std::size_t b1, double(&sums)[4], double* terms) {            \
+    return leapfrog_lanes<Lanes<W>>(p, dt, set, b0, b1, sums, terms);                          \
   }
 BDEM_LEAPFROG_KERNEL(2, "sse2")
 #if defined(BDEM_HAS_WIDE_LANES)
 BDEM_LEAPFROG_KERNEL(4, "avx")
-BDEM_LEAPFROG_KERNEL(8, "avx512f")
+BDEM_LEAPFROG_KERNEL(8, "avx512f,prfchw")
 #endif
 #undef BDEM_LEAPFROG_KERNEL
 // The kernel of `width` lanes (0: the widest this machine runs; 1: none).
@@ -220,8 +226,11 @@ struct Leapfrog {
   // writes the block's kinetic energy, damping work, gravity work and
   // largest squared move to partial[0..3]. An engine that runs its own
   // team calls this per block and reduce() after; advance() does both.
+  // With `terms`, each particle's four terms instead, in terms[4 (k - b0)
+  // ..] (partial is not written): a team whose thread begins inside a block
+  // adds them to the sums that the thread before it left (the same bits).
   static void advance_block(ParticleStore<S>& p, S dt, const IntegratorSettings<S>& set,
-                            std::size_t b0, std::size_t b1, S* partial) {
+                            std::size_t b0, std::size_t b1, S* partial, S* terms = nullptr) {
     const S alpha = set.local_damping;
     Vec3<S>* const force = p.force.data();
     Vec3<S>* const torque = p.torque.data();
@@ -238,7 +247,7 @@ struct Leapfrog {
       // per particle, the sums taken particle by particle in order.
       S sums[4] = {0, 0, 0, 0};
       if (const auto kernel = detail::leapfrog_kernel(set.vector_width))
-        i = kernel(p, dt, set, b0, b1, sums);
+        i = kernel(p, dt, set, b0, b1, sums, terms);
       kinetic = sums[0];
       damping = sums[1];
       gravity = sums[2];
@@ -262,16 +271,29 @@ struct Leapfrog {
       const Vec3<S> v_new = v_old + (dt / m) * f;
       const Vec3<S> w_new = w_old + (dt / I) * t;
       const Vec3<S> v_mid = S(0.5) * (v_old + v_new), w_mid = S(0.5) * (w_old + w_new);
-      kinetic += S(0.5) * (m * v_mid.squaredNorm() + I * w_mid.squaredNorm());
+      const S kinetic_i = S(0.5) * (m * v_mid.squaredNorm() + I * w_mid.squaredNorm());
       // Work of the damping forces over the step (removed energy, >= 0).
-      damping += ((force[i] + m * set.gravity - f).dot(v_mid) + (torque[i] - t).dot(w_mid)) * dt;
-      gravity += (m * set.gravity).dot(v_mid) * dt;
+      const S damping_i =
+          ((force[i] + m * set.gravity - f).dot(v_mid) + (torque[i] - t).dot(w_mid)) * dt;
+      const S gravity_i = (m * set.gravity).dot(v_mid) * dt;
       velocity[i] = v_new;
       spin[i] = w_new;
       const Vec3<S> move = dt * v_new;
       position[i] += move;
+      if (terms) {
+        S* const out = terms + 4 * (i - b0);
+        out[0] = kinetic_i;
+        out[1] = damping_i;
+        out[2] = gravity_i;
+        out[3] = move.squaredNorm();
+        continue;
+      }
+      kinetic += kinetic_i;
+      damping += damping_i;
+      gravity += gravity_i;
       max_move2 = std::max(max_move2, move.squaredNorm());
     }
+    if (terms) return;
     partial[0] = kinetic;
     partial[1] = damping;
     partial[2] = gravity;

@@ -93,7 +93,8 @@ public:
         [this](Sim& s, std::size_t part, std::size_t k0, std::size_t k1) {
           bottom_.scan(s.particles(), part_dt_, part, k0, k1);
           top_.scan(s.particles(), part_dt_, part, k0, k1);
-        }});
+        },
+        true});
     start_segment(0);
   }
   CompressionRig(const CompressionRig&) = delete;
