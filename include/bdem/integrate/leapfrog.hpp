@@ -185,6 +185,9 @@ using LeapfrogKernel = std::size_t (*)(ParticleStore<double>&, double, const Int
 BDEM_LEAPFROG_KERNEL(2, "sse2")
 #if defined(BDEM_HAS_WIDE_LANES)
 BDEM_LEAPFROG_KERNEL(4, "avx")
+// (prfchw: the write hints become PREFETCHW, which fetches a line another
+// core holds in a writable state at once; on generic x86-64 GCC emits a
+// read prefetch for them. Every AVX-512F processor has PREFETCHW.)
 BDEM_LEAPFROG_KERNEL(8, "avx512f,prfchw")
 #endif
 #undef BDEM_LEAPFROG_KERNEL
