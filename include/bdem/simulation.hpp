@@ -247,10 +247,11 @@ public:
   // The bond-block boundaries of the owned pass (threads + 1 entries,
   // ascending from 0 to the number of bond blocks, block_count(bonds)):
   // thread t evaluates blocks [split[t], split[t + 1]) as their owner and
-  // owns the particles from the i of its first bond on. Empty: the split
-  // by particle blocks. The team moves it unless settings().team_rebalance
-  // is false; a split that does not fit the bonds is dropped. For tests
-  // and experiments (the results do not depend on it).
+  // owns the particles from the i of its first bond on. Empty (or one
+  // that does not fit the bonds): the next owned step starts from the
+  // split by particle blocks, which owned_split() then returns. The team
+  // moves it unless settings().team_rebalance is false. For tests and
+  // experiments (the results do not depend on it).
   void set_owned_split(std::vector<std::size_t> split) {
     owned_split_ = std::move(split);
     team_routes_valid_ = false;
