@@ -1606,7 +1606,7 @@ private:
                                    &bond_partial_[2 * k], broken);
     };
     // The owned pass of thread t (see TeamRoutes).
-    auto owned_bonds_and_contacts = [&](std::size_t t, std::vector<Breakage>& broken) {
+    [[maybe_unused]] auto owned_bonds_and_contacts = [&](std::size_t t, std::vector<Breakage>& broken) {
       TeamRoutes& r = team_routes_[t];
       const TeamShare& mine = team_share_[t];
       const Ownership own{Index(r.particles[0]), Index(r.particles[1])};
@@ -1669,7 +1669,7 @@ private:
     // a run that begins inside a block (another thread began it) keeps its
     // particles' terms one by one, added to that block's sums in particle
     // order after the team (append_integrator_tail): the one-thread sums.
-    auto integrate_run = [&](std::size_t t, std::size_t p0, std::size_t p1) {
+    [[maybe_unused]] auto integrate_run = [&](std::size_t t, std::size_t p0, std::size_t p1) {
       if constexpr (integrator_has_blocks) {
         auto& tail = integrator_tails_[t];
         std::size_t q = p0;
