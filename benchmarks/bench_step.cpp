@@ -11,8 +11,10 @@
 // Each of the R repeats times K consecutive steps; the median repeat is
 // reported (the machine is shared: medians, not means). Per-step cost is
 // quoted per particle-step and per bond-step (bond updates). W untimed
-// steps come first (default 300), and a team with the automatic scheme
-// steps on until its trial of both schemes has chosen one.
+// steps come first (default 300), a team with the automatic scheme
+// steps on until its trial of both schemes has chosen one, and an owned
+// team then steps Simulation::owned_rebalance_interval more, so that it has
+// measured its threads once and moved its split.
 //   --shuffle      randomly permute the particles before bonding (what a
 //                  packing in no spatial order costs);
 //   --no-reorder   do not call Simulation::reorder_particles() (engines
@@ -21,7 +23,7 @@
 //                  after the warm-up; adds clock reads, so the step figures
 //                  are not the headline ones);
 //   --scheme S     force scheme: automatic (default), direct (one thread,
-//                  scatter) or gather (two-pass, any thread count).
+//                  scatter), gather (two-pass, any thread count) or owned.
 //   --threads 1,2  one simulation of the sample per thread count, timed in
 //                  alternating repeats (order reversed every round) within
 //                  one process: on a machine whose speed drifts, both see
@@ -311,6 +313,14 @@ int main(int argc, char** argv) try {
                     c.sim->team_scheme_chosen() == bdem::ForceScheme::automatic;
          ++k, ++c.warm_steps)
       c.sim->run(1);
+#endif
+#if defined(BDEM_SIMULATION_HAS_REBALANCE)
+    // And an owned team has measured its threads once and moved its split
+    // (docs/PERFORMANCE.md, 2.12): the split of a long run, not the first.
+    if (c.threads > 1 && (o.scheme == "owned" || c.sim->team_scheme_chosen() == bdem::ForceScheme::owned)) {
+      c.sim->run(bdem::ConcreteSimulation::owned_rebalance_interval);
+      c.warm_steps += bdem::ConcreteSimulation::owned_rebalance_interval;
+    }
 #endif
     c.warm = std::chrono::duration<double>(clock::now() - t0).count();
 #if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)

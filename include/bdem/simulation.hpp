@@ -70,6 +70,7 @@
 #define BDEM_SIMULATION_HAS_REORDER 1
 #define BDEM_SIMULATION_HAS_PHASE_TIMES 1
 #define BDEM_SIMULATION_HAS_VECTOR_WIDTH 1
+#define BDEM_SIMULATION_HAS_REBALANCE 1
 
 #if defined(__GNUC__)
 #define BDEM_FLATTEN [[gnu::flatten]]
@@ -257,6 +258,10 @@ public:
     team_routes_valid_ = false;
   }
   const std::vector<std::size_t>& owned_split() const { return owned_split_; }
+  // How often (in owned steps) the team measures its threads and moves the
+  // split, and by how much the slowest may exceed the mean before it does.
+  static constexpr std::uint32_t owned_rebalance_interval = 64;
+  static constexpr double owned_rebalance_threshold = 0.04;
 
   // Lanes of the bond kernel in use (settings.vector_width resolved).
   unsigned vector_width() const { return batch_kernels_.width; }
@@ -1397,8 +1402,6 @@ private:
   // ghosts) matches its measured speed, when the slowest thread took
   // owned_rebalance_threshold longer than the mean. Ghost counts change
   // with the split; the next rounds correct what this one misjudged.
-  static constexpr std::uint32_t owned_rebalance_interval = 64;
-  static constexpr double owned_rebalance_threshold = 0.04;
   void rebalance_owned_split(std::size_t threads) {
     if (!settings_.team_rebalance || ++owned_busy_steps_ < owned_rebalance_interval) return;
     owned_busy_steps_ = 0;
