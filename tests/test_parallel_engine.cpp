@@ -3,9 +3,12 @@
 //    gives bit-identical particle states, energies, crack records and
 //    contacts on 1 thread (scatter), 1 thread (two-pass gather), 2 threads
 //    (the owned pass: each thread scatters into its own particles, bonds
-//    across owners handed over), the same again on a second 2-thread run,
-//    and 2 threads with the automatic choice (its trial alternates the
-//    two-pass gather and the owned pass over the first steps);
+//    across owners evaluated as ghosts), the same again on a second
+//    2-thread run, and 2 threads with the automatic choice (its trial
+//    alternates the two-pass gather and the owned pass over the first
+//    steps); also with a boundary that has no parts;
+//  * a thread's integration that begins inside a block (its per-particle
+//    terms) gives the block's one-thread sums;
 //  * the bond kernel's vector widths give the bits of the scalar kernel;
 //  * the platen's parallel scan gives bit-identical forces and sums;
 //  * reordering the particles along a space-filling curve changes nothing
@@ -71,9 +74,12 @@ struct Outcome {
 
 // split_fraction > 0: the owned pass starts with that share of the bond
 // blocks on thread 0 (Simulation::set_owned_split); rebalance: whether the
-// team may move it.
+// team may move it; confine: a plain boundary (no parts) besides the rig's,
+// which pushes the particles of the outer shell towards the axis, so the
+// team must run the boundaries between the forces and the integration.
 Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vector_width = 0,
-              double strain_rate = 60, double split_fraction = 0, bool rebalance = true) {
+              double strain_rate = 60, double split_fraction = 0, bool rebalance = true,
+              bool confine = false) {
   set_threads(threads);
   const ConcreteParameters model;
   SimulationSettings<double> ss;
@@ -92,6 +98,14 @@ Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vec
   RigSettings<double> rs;
   rs.strain_rate = strain_rate;  // 60 /s: the sample cracks within a few thousand steps
   CompressionRig<Sim> rig(sim, Protocol::monotonic(0.02), rs, model.platen);
+  if (confine)
+    sim.add_boundary([](Sim& s) {
+      auto& p = s.particles();
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        const double r = std::hypot(p.position[k].x(), p.position[k].y());
+        if (r > 0.012) p.force[k] -= 20.0 * (r - 0.012) / r * Vec3<double>(p.position[k].x(), p.position[k].y(), 0);
+      }
+    });
   sim.run(steps);
   o.split_after = sim.owned_split();
   o.particles = sim.particles();
@@ -166,6 +180,17 @@ void thread_count_independence() {
   const Outcome slow_chosen = crush(2, ForceScheme::automatic, trial, 0, 3);
   CHECK(slow_direct.broken.empty());
   CHECK(same(slow_direct, slow_chosen));
+}
+
+// A boundary without parts (it changes forces) keeps the team's one-thread
+// section before the integration: the same bits as one thread.
+void plain_boundary_in_team() {
+  const std::uint64_t steps = 600;
+  const Outcome direct = crush(1, ForceScheme::direct, steps, 0, 60, 0, true, true);
+  const Outcome team = crush(2, ForceScheme::owned, steps, 0, 60, 0, true, true);
+  const Outcome free = crush(1, ForceScheme::direct, steps);
+  CHECK(same(direct, team));
+  CHECK(!same_bits(direct.particles.position, free.particles.position));  // (the boundary acted)
 }
 
 // The owned pass's split of the bonds between the threads changes no
@@ -437,6 +462,7 @@ void renumber_turns_direction_dependent_state() {
 
 int main() {
   integrator_terms();
+  plain_boundary_in_team();
   thread_count_independence();
   owned_split_independence();
   vector_width_independence();
