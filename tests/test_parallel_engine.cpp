@@ -341,6 +341,69 @@ void platen_scan() {
 }
 
 // Reordering at set-up: the same physics up to round-off.
+// The platen's list of near particles (Platen::set_near_band with the
+// particles' motion bound) gives the forces, torques and sums of a scan of
+// every particle, bit for bit, step by step: particles moving, the platen
+// advancing, the list renewed as the moves close the band, in a team's
+// parts, and through a particle moved outside the integrator (a new
+// epoch).
+void platen_near_list() {
+  using Law = LinearContact<double>;
+  ParticleStore<double> start;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 20000; ++k)
+    start.add({u(rng), u(rng), 0.02 * u(rng)}, 1e-3 * (1 + u(rng)), 2400, 0);
+  ParticleStore<double> all = start, near = start;
+  Platen<Law> every(0.002, +1, {30e9, 0.3, 0.2}), listed(0.002, +1, {30e9, 0.3, 0.2});
+  every.set_velocity(2e-6 / 1e-4);  // (2 um a step)
+  listed.set_velocity(2e-6 / 1e-4);
+  listed.set_near_band(1e-4);
+  MotionBound<double> motion{};
+  std::size_t renewals = 0, last_near = 0, checked = 0;
+  bool same_all = true;
+  for (int step = 0; step < 300; ++step) {
+    if (step == 150) {  // a particle put under the platen from afar
+      std::size_t far = 0;
+      for (std::size_t k = 0; k < all.size(); ++k)
+        if (all.position[k].z() > all.position[far].z()) far = k;
+      for (auto* q : {&all, &near}) q->position[far] = {0.5, 0.5, 0.0025};
+      motion.epoch += 1;  // (the sum carried on: only the epoch tells)
+    }
+    all.clear_forces();
+    near.clear_forces();
+    const auto w_all = every.apply(all, 1e-4);
+    const std::size_t n = near.size(), cut = 1 + std::size_t(u(rng) * double(n - 2));
+    listed.prepare(n, 2, motion);
+    listed.scan(near, 1e-4, 1, cut, n);
+    listed.scan(near, 1e-4, 0, 0, cut);
+    const auto w_near = listed.finish();
+    same_all = same_all && same_bits(all.force, near.force) && same_bits(all.torque, near.torque) &&
+               w_all == w_near && every.force() == listed.force() &&
+               every.stored_energy() == listed.stored_energy() && every.touching() == listed.touching();
+    ++checked;
+    if (listed.near_particles() != last_near) ++renewals;
+    last_near = listed.near_particles();
+    every.advance(1e-4);
+    listed.advance(1e-4);
+    // Every particle moves by up to 1 um a step.
+    double largest = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3<double> d = 1e-6 * Vec3<double>(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+      all.position[k] += d;
+      near.position[k] += d;
+      largest = std::max(largest, d.norm());
+    }
+    motion.moved += largest;
+  }
+  std::printf("platen near list: %zu near of %zu particles, %zu renewals, %zu touching at the end\n",
+              listed.near_particles(), start.size(), renewals, listed.touching());
+  CHECK(checked == 300 && same_all);
+  CHECK(listed.near_particles() > 0 && listed.near_particles() < start.size() / 4);
+  CHECK(renewals >= 5);
+  CHECK(every.touching() > 100);
+}
+
 void reorder_invariance() {
   const ConcreteParameters model;
   SimulationSettings<double> ss;
@@ -467,6 +530,7 @@ int main() {
   owned_split_independence();
   vector_width_independence();
   platen_scan();
+  platen_near_list();
   reorder_invariance();
   renumber_turns_direction_dependent_state();
   reorder_keeps_contacts();

@@ -408,6 +408,7 @@ public:
     energy_.damping_dissipated += report.damping_work;
     energy_.gravity_work += report.gravity_work;
     moved_bound_ += report.max_displacement;
+    motion_.moved += report.max_displacement;
     last_report_ = report;
     ++step_;
     // Energy the sample holds before any loading (overlaps of the packing),
@@ -455,7 +456,21 @@ public:
 
   // Positions were changed outside the integrator: check the Verlet skin
   // (exactly) at the next step.
-  void invalidate_neighbours() { moved_bound_ = std::numeric_limits<S>::infinity(); }
+  void invalidate_neighbours() {
+    moved_bound_ = std::numeric_limits<S>::infinity();
+    motion_ = {S(0), motion_.epoch + 1};
+  }
+
+  // A bound on how far any particle has moved since motion().epoch began:
+  // the sum of the steps' largest moves (infinite with an integrator that
+  // does not report them). A new epoch begins whenever particles move
+  // outside the integrator (invalidate_neighbours, a reordering, a
+  // checkpoint restored). Boundaries use it to keep lists of the particles
+  // near them (rig/platen.hpp).
+  MotionBound<S> motion() const {
+    return integrator_reports_moves ? motion_
+                                    : MotionBound<S>{std::numeric_limits<S>::infinity(), motion_.epoch};
+  }
 
   void enable_phase_timing(bool on = true) { timing_ = on; }
   const PhaseTimes& phase_times() const { return times_; }
@@ -622,6 +637,7 @@ public:
       contact_lists_valid_ = false;
       contact_incidence_valid_ = false;
       min_radius_ = S(0);
+      motion_ = {S(0), motion_.epoch + 1};
     }
   }
 
@@ -1823,6 +1839,7 @@ private:
   std::vector<std::uint64_t> bond_keys_;
   Vec3Column<S> built_at_, reordered_at_;
   S moved_bound_ = S(0);
+  MotionBound<S> motion_{};
   std::vector<Index> particle_id_;
   std::vector<std::uint8_t> remove_;
   std::vector<Breakage> breakages_;

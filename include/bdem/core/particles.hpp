@@ -4,9 +4,18 @@
 #include <bdem/core/vector.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace bdem {
+
+// How far the particles may have moved: no particle moved more than
+// `moved` since epoch `epoch` began (Simulation::motion()).
+template <class S = double>
+struct MotionBound {
+  S moved = S(0);
+  std::uint64_t epoch = 0;
+};
 
 template <class S = double>
 class ParticleStore {

@@ -77,6 +77,11 @@ public:
         mantle_r0_.push_back(radial(p.position[k]));
       }
     require(!mantle_.empty(), "rig mantle particles", 0, "none found near mid-height");
+    // Each platen scans the particles within a mean radius of it, renewed
+    // when the moves could have closed that band (about every 10^5 steps
+    // at the default rate): the same forces, without reading every particle.
+    bottom_.set_near_band(mean_r);
+    top_.set_near_band(mean_r);
     sim.add_boundary(typename Sim::Boundary{
         [this](Sim& s) { apply(s); },
         [this](const Sim& s, std::vector<S>& k) {
@@ -85,8 +90,8 @@ public:
         },
         {},
         [this](Sim& s, std::size_t parts) {
-          bottom_.prepare(s.particles().size(), parts);
-          top_.prepare(s.particles().size(), parts);
+          bottom_.prepare(s.particles().size(), parts, s.motion());
+          top_.prepare(s.particles().size(), parts, s.motion());
           part_dt_ = s.time_step();
           parted_ = true;
         },
@@ -206,8 +211,9 @@ private:
   void apply(Sim& sim) {
     const S dt = sim.time_step();
     // (after a team's parts, only their sums)
-    auto [w_bottom, slip_bottom] = parted_ ? bottom_.finish() : bottom_.apply(sim.particles(), dt);
-    auto [w_top, slip_top] = parted_ ? top_.finish() : top_.apply(sim.particles(), dt);
+    auto [w_bottom, slip_bottom] =
+        parted_ ? bottom_.finish() : bottom_.apply(sim.particles(), dt, sim.motion());
+    auto [w_top, slip_top] = parted_ ? top_.finish() : top_.apply(sim.particles(), dt, sim.motion());
     parted_ = false;
     sim.add_boundary_work(w_bottom + w_top);
     sim.add_friction_dissipation(slip_bottom + slip_top);

@@ -7,13 +7,19 @@
 // elastic energy of its contacts. Each particle's shear displacement on
 // the platen is kept while it touches and reset when it leaves. The scan
 // over the particles runs on a team for large samples (core/parallel.hpp).
+// Given a bound on the particles' motion (Simulation::motion()), it scans
+// only the particles that were within a band of it at its last full scan,
+// until the platen's and the particles' moves could have closed the band:
+// the same touches in the same order, so the same bits.
 #include <bdem/core/pair_kinematics.hpp>
 #include <bdem/core/parallel.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/laws/concepts.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -32,6 +38,16 @@ public:
   }
 
   S position() const { return z_; }
+  // The band of the list of near particles (see above): particles whose gap
+  // to the platen is under `band` at a full scan are scanned until the
+  // platen and the particles have moved 0.9 band between them. 0 (the
+  // default): every particle at every step. The rig sets its sample's mean
+  // radius.
+  void set_near_band(S band) {
+    require(band >= S(0), "platen near band", band, "must be >= 0");
+    band_ = band;
+    near_valid_ = false;
+  }
   S velocity() const { return velocity_; }
   void set_velocity(S v) { velocity_ = v; }
   // Axial force the platen exerts on the sample (positive: pushing).
@@ -42,13 +58,15 @@ public:
 
   // Forces on the particles at the current positions; returns the work
   // done on the sample and the energy dissipated by sliding over `dt`
-  // (platen displacement of this step: velocity * dt).
-  std::pair<S, S> apply(ParticleStore<S>& p, S dt) {
+  // (platen displacement of this step: velocity * dt). `motion`: how far
+  // the particles may have moved (the default: unknown, every particle is
+  // scanned).
+  std::pair<S, S> apply(ParticleStore<S>& p, S dt, MotionBound<S> motion = unknown_motion()) {
     // Fixed blocks (a sample below `block` particles is one block, summed in
     // particle order), one part each; block sums added in order (finish):
     // the same result on any number of threads.
     const std::size_t n = p.size(), blocks = block_count(n, block);
-    prepare(n, blocks);
+    prepare(n, blocks, motion);
     for_blocks(
         n, team_size(n, parallel_min_particles),
         [&](std::size_t k, std::size_t k0, std::size_t k1) { scan(p, dt, k, k0, k1); }, block);
@@ -62,16 +80,38 @@ public:
   // particle order within each fixed block, then over the blocks, however
   // the runs are cut, so the same bits as apply(); no thread touches
   // another's particles.
-  void prepare(std::size_t n, std::size_t parts) {
+  void prepare(std::size_t n, std::size_t parts, MotionBound<S> motion = unknown_motion()) {
     resize_history(n);
     parts_.resize(parts);
     for (auto& part : parts_) part.clear();
+    // The list of near particles holds while no particle can have crossed
+    // the band since it was made (a tenth of the band spare for round-off).
+    const S moved = motion.moved - near_motion_.moved;
+    full_scan_ = !(near_valid_ && motion.epoch == near_motion_.epoch && moved >= S(0) &&
+                   moved + std::abs(z_ - near_z_) < S(0.9) * band_);
+    if (!full_scan_) return;
+    near_valid_ = false;
+    if (!(motion.moved < std::numeric_limits<S>::infinity()) || !(band_ > S(0)))
+      return;  // (no list without a bound or a band)
+    near_motion_ = motion;
+    near_z_ = z_;
+    near_parts_.resize(parts);
+    for (auto& part : near_parts_) part.clear();
+    collect_ = true;
   }
   void scan(ParticleStore<S>& p, S dt, std::size_t part, std::size_t k0, std::size_t k1) {
     std::vector<Touch>& list = parts_[part];
+    Touch t;
+    if (!full_scan_) {
+      for (auto it = std::lower_bound(near_.begin(), near_.end(), Index(k0));
+           it != near_.end() && *it < k1; ++it)
+        if (touch(p, dt, *it, gap(p, *it), t)) list.push_back(t);
+      return;
+    }
     for (std::size_t k = k0; k < k1; ++k) {
-      Touch t;
-      if (touch(p, dt, k, t)) list.push_back(t);
+      const S g = gap(p, k);
+      if (collect_ && g < band_) near_parts_[part].push_back(Index(k));
+      if (touch(p, dt, k, g, t)) list.push_back(t);
     }
   }
   std::pair<S, S> finish() {
@@ -100,13 +140,23 @@ public:
     force_ = force;
     stored_ = stored;
     touching_ = touching;
+    if (collect_) {  // (the parts are ascending runs: their lists in order)
+      near_.clear();
+      for (const auto& part : near_parts_) near_.insert(near_.end(), part.begin(), part.end());
+      near_valid_ = true;
+      collect_ = false;
+    }
     return {work, slip};
   }
+
+  // Particles the last full scan found within the band (tests, diagnostics);
+  // 0 while no list is kept.
+  std::size_t near_particles() const { return near_valid_ ? near_.size() : 0; }
 
   // Normal stiffness the platen adds to each touching particle (time step).
   void add_stiffness(const ParticleStore<S>& p, std::vector<S>& k) const {
     for (std::size_t q = 0; q < p.size(); ++q) {
-      const S gap = S(facing_) * (p.position[q].z() - z_) - p.radius[q];
+      const S gap = this->gap(p, q);
       // Particles about to touch count too: a load step must not outrun them.
       const S overlap = std::max(-gap, S(1e-3) * p.radius[q]);
       if (gap < p.radius[q]) k[q] += Law::normal_stiffness(params_, {overlap, p.radius[q], S(0), p.mass[q]});
@@ -117,6 +167,7 @@ public:
 
   // Follows a particle reordering (new index k = old order[k]).
   void permute(const std::vector<Index>& order) {
+    near_valid_ = false;
     if (shear_.size() != order.size()) return;  // not applied yet
     auto s = shear_;
     auto t = touching_flag_;
@@ -133,19 +184,29 @@ public:
     ar.expect(facing_, "platen facing");
     ar(z_); ar(velocity_); ar(force_); ar(stored_); ar(touching_);
     ar(shear_); ar(touching_flag_);
-    if constexpr (Archive::loading)
+    if constexpr (Archive::loading) {
       if (shear_.size() != touching_flag_.size()) ar.fail("corrupt: platen history columns disagree");
+      near_valid_ = false;
+    }
   }
 
 private:
   static constexpr std::size_t block = 65536;
   static constexpr std::size_t parallel_min_particles = 32768;
 
+  static MotionBound<S> unknown_motion() { return {std::numeric_limits<S>::infinity(), 0}; }
+
   void resize_history(std::size_t n) {
     if (shear_.size() != n) {
       shear_.assign(n, Vec3<S>::Zero());
       touching_flag_.assign(n, 0);
+      near_valid_ = false;
     }
+  }
+
+  // The particle's gap to the platen (negative: it touches).
+  S gap(const ParticleStore<S>& p, std::size_t k) const {
+    return S(facing_) * (p.position[k].z() - z_) - p.radius[k];
   }
 
   // What one touching particle adds to the platen's sums.
@@ -156,11 +217,10 @@ private:
 
   // Particle k: if it touches, its force and torque, and its part of the
   // sums in t.
-  bool touch(ParticleStore<S>& p, S dt, std::size_t k, Touch& t) {
+  bool touch(ParticleStore<S>& p, S dt, std::size_t k, S gap, Touch& t) {
     // Most particles are far from the platen: the scan reads z and r only
     // and writes nothing for them (a shear displacement is reset once, when
     // its particle leaves).
-    const S gap = S(facing_) * (p.position[k].z() - z_) - p.radius[k];
     if (gap >= S(0)) {
       if (touching_flag_[k]) [[unlikely]] {
         shear_[k].setZero();
@@ -198,6 +258,13 @@ private:
   std::vector<Vec3<S>> shear_;
   std::vector<std::uint8_t> touching_flag_;  // touching at the last apply
   std::vector<std::vector<Touch>> parts_;  // scan()'s touching particles, one list per part
+  // The near particles: gap < band_ at the full scan that made the list,
+  // with the platen at near_z_ and the particles' motion near_motion_.
+  std::vector<Index> near_;
+  std::vector<std::vector<Index>> near_parts_;  // (a full scan's, per part)
+  bool near_valid_ = false, full_scan_ = true, collect_ = false;
+  S near_z_ = S(0), band_ = S(0);
+  MotionBound<S> near_motion_{};
 };
 
 }  // namespace bdem
