@@ -286,14 +286,21 @@ void vector_width_independence() {
   CHECK_THROWS_WITH(crush(1, ForceScheme::direct, 1, 3), "vector_width", "must be 0 (widest), 1, 2, 4 or 8");
 }
 
+// n particles at random in a 1 x 1 x 0.02 m slab, radii 1-2 mm (a
+// platen's test bed).
+ParticleStore<double> random_slab(int n, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  ParticleStore<double> p;
+  for (int k = 0; k < n; ++k) p.add({u(rng), u(rng), 0.02 * u(rng)}, 1e-3 * (1 + u(rng)), 2400, 0);
+  return p;
+}
+
 // The platen on a large random set: its blocks run on a team.
 void platen_scan() {
   using Law = LinearContact<double>;
-  ParticleStore<double> p;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0, 1);
-  for (int k = 0; k < 150000; ++k)
-    p.add({u(rng), u(rng), 0.02 * u(rng)}, 1e-3 * (1 + u(rng)), 2400, 0);
+  ParticleStore<double> p = random_slab(150000, rng);
   for (std::size_t k = 0; k < p.size(); ++k) {
     p.velocity[k] = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
     p.spin[k] = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
@@ -349,11 +356,9 @@ void platen_scan() {
 // epoch).
 void platen_near_list() {
   using Law = LinearContact<double>;
-  ParticleStore<double> start;
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(0, 1);
-  for (int k = 0; k < 20000; ++k)
-    start.add({u(rng), u(rng), 0.02 * u(rng)}, 1e-3 * (1 + u(rng)), 2400, 0);
+  const ParticleStore<double> start = random_slab(20000, rng);
   ParticleStore<double> all = start, near = start;
   Platen<Law> every(0.002, +1, {30e9, 0.3, 0.2}), listed(0.002, +1, {30e9, 0.3, 0.2});
   every.set_velocity(2e-6 / 1e-4);  // (2 um a step)
