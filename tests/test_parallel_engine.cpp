@@ -188,9 +188,9 @@ void plain_boundary_in_team() {
   const std::uint64_t steps = 600;
   const Outcome direct = crush(1, ForceScheme::direct, steps, 0, 60, 0, true, true);
   const Outcome team = crush(2, ForceScheme::owned, steps, 0, 60, 0, true, true);
-  const Outcome free = crush(1, ForceScheme::direct, steps);
+  const Outcome unconfined = crush(1, ForceScheme::direct, steps);
   CHECK(same(direct, team));
-  CHECK(!same_bits(direct.particles.position, free.particles.position));  // (the boundary acted)
+  CHECK(!same_bits(direct.particles.position, unconfined.particles.position));  // (the boundary acted)
 }
 
 // The owned pass's split of the bonds between the threads changes no

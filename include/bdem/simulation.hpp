@@ -464,9 +464,10 @@ public:
   // A bound on how far any particle has moved since motion().epoch began:
   // the sum of the steps' largest moves (infinite with an integrator that
   // does not report them). A new epoch begins whenever particles move
-  // outside the integrator (invalidate_neighbours, a reordering, a
-  // checkpoint restored). Boundaries use it to keep lists of the particles
-  // near them (rig/platen.hpp).
+  // outside the integrator (invalidate_neighbours, a checkpoint restored);
+  // a reordering keeps the positions, and a boundary's reorder hook drops
+  // what it keeps by index. Boundaries use it to keep lists of the
+  // particles near them (rig/platen.hpp).
   MotionBound<S> motion() const {
     return integrator_reports_moves ? motion_
                                     : MotionBound<S>{std::numeric_limits<S>::infinity(), motion_.epoch};
@@ -1345,7 +1346,10 @@ private:
   // every block writes its own outputs and partial sums.
   struct TeamShare {
     std::array<std::size_t, 2> particle_blocks{}, bond_blocks{}, contact_blocks{};
-    std::array<std::size_t, 2> owned_particles{};  // the owned pass: forces t adds
+    // The particles t gathers, scans and integrates: its particle blocks,
+    // or in the owned pass those whose forces it adds (their lines are in
+    // its cache, and it reads their positions in the next step's pass).
+    std::array<std::size_t, 2> owned_particles{};
   };
   bool owned_split_fits(std::size_t threads, std::size_t bond_blocks) const {
     const auto& q = owned_split_;
@@ -1662,11 +1666,12 @@ private:
                           previous_active_.end(), std::back_inserter(freed_));
       contact_block<false>(freed_.data(), 0, freed_.size());
     };
-    auto gather = [&](std::size_t k) {
+    // Particles [p0, p1): the owned pass added their bond forces already.
+    auto gather = [&](std::size_t p0, std::size_t p1) {
       if (owned_pass)
-        gather_block<false>(k * reduction_block, std::min(n, (k + 1) * reduction_block));
+        gather_block<false>(p0, p1);
       else
-        gather_block<true>(k * reduction_block, std::min(n, (k + 1) * reduction_block));
+        gather_block<true>(p0, p1);
     };
     auto boundaries = [&] {
       if (timed) t_forces = std::chrono::steady_clock::now();
@@ -1677,12 +1682,6 @@ private:
       if (!breakages_.empty()) compact_broken();
       for (auto& boundary : boundaries_) boundary.apply(*this);
       if (timed) t_boundaries = std::chrono::steady_clock::now();
-    };
-    auto integrate = [&](std::size_t k) {
-      if constexpr (integrator_has_blocks)
-        IntegratorType::advance_block(particles_, dt_, integ, k * reduction_block,
-                                      std::min(n, (k + 1) * reduction_block),
-                                      &integrator_partial_[4 * k]);
     };
     // Thread t's run [p0, p1) of particles: whole blocks write their sums;
     // a run that begins inside a block (another thread began it) keeps its
@@ -1718,17 +1717,15 @@ private:
       if (timed) t_bonds = std::chrono::steady_clock::now();
       for (std::size_t k = 0; k < contact_blocks; ++k) contacts(k);
       if (!team_broken_[0].empty()) breakage();
-      for (std::size_t k = 0; k < particle_blocks; ++k) gather(k);
+      gather(0, n);
       boundaries();
-      if constexpr (integrator_has_blocks)
-        for (std::size_t k = 0; k < particle_blocks; ++k) integrate(k);
+      integrate_run(0, 0, n);
     } else {
 #ifdef _OPENMP
       for (auto& boundary : boundaries_)
         if (boundary.apply_part) boundary.prepare_parts(*this, std::size_t(threads));
-      const bool late_boundaries =
-          std::all_of(boundaries_.begin(), boundaries_.end(),
-                                      [](const Boundary& b) { return b.apply_part && b.sums_only; });
+      const bool late_boundaries = std::all_of(
+          boundaries_.begin(), boundaries_.end(), [](const Boundary& b) { return b.apply_part && b.sums_only; });
 #pragma omp parallel num_threads(threads)
       {
         const std::size_t t = std::size_t(omp_get_thread_num());
@@ -1768,17 +1765,8 @@ private:
 #pragma omp single
           breakage();
         }
-        // The particles t gathers, scans and integrates: in the owned pass
-        // those whose forces it added (their lines are in its cache, and it
-        // reads their positions in the next step's pass), else its blocks.
-        const std::size_t p0 = owned_pass ? mine.owned_particles[0]
-                                          : std::min(n, mine.particle_blocks[0] * reduction_block);
-        const std::size_t p1 = owned_pass ? mine.owned_particles[1]
-                                          : std::min(n, mine.particle_blocks[1] * reduction_block);
-        if (owned_pass)
-          gather_block<false>(p0, p1);
-        else
-          for (std::size_t k = mine.particle_blocks[0]; k < mine.particle_blocks[1]; ++k) gather(k);
+        const std::size_t p0 = mine.owned_particles[0], p1 = mine.owned_particles[1];
+        gather(p0, p1);
         for (auto& boundary : boundaries_)
           if (boundary.apply_part) boundary.apply_part(*this, t, p0, p1);
         if (!late_boundaries) {
