@@ -78,8 +78,8 @@ public:
       }
     require(!mantle_.empty(), "rig mantle particles", 0, "none found near mid-height");
     // Each platen scans the particles within a mean radius of it, renewed
-    // when the moves could have closed that band (about every 10^5 steps
-    // at the default rate): the same forces, without reading every particle.
+    // when the moves could have closed that band: the same forces, without
+    // reading every particle.
     bottom_.set_near_band(mean_r);
     top_.set_near_band(mean_r);
     sim.add_boundary(typename Sim::Boundary{
