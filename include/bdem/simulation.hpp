@@ -1479,6 +1479,10 @@ private:
     std::size_t bonds[2] = {0, 0};  // t's bond rows
     std::vector<Index> before, after;  // rows of other threads' bonds t ghosts, in order
     Bonds ghosts_before, ghosts_after;
+    // Per block of t's rows: every bond's two particles are t's, so the
+    // block runs as BondPass::direct (the same additions without the owner
+    // tests: about 2 % of the pass, docs/PERFORMANCE.md, section 2.15).
+    std::vector<std::uint8_t> whole_block;
   };
   // The terms of thread t's first particles (integrate_run) added to the
   // sums of the block they belong to, after those of the threads before t.
@@ -1536,6 +1540,10 @@ private:
         const std::size_t oi = owner_of(bonds_.i[b]), oj = owner_of(bonds_.j[b]);
         ghost_for(oi);
         if (oj != oi) ghost_for(oj);
+        TeamRoutes& r = team_routes_[t];
+        const std::size_t k = (b - r.bonds[0]) / reduction_block;
+        if (k >= r.whole_block.size()) r.whole_block.push_back(1);
+        if (oi != t || oj != t) r.whole_block[k] = 0;
       }
     for (TeamRoutes& r : team_routes_) {
       r.ghosts_before = bonds_.rows(r.before);
@@ -1644,9 +1652,13 @@ private:
       for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k)
         contact_block<false>(active_.data(), k * reduction_block,
                              std::min(active_.size(), (k + 1) * reduction_block));
-      for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k)
-        bond_block<BondPass::owned>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
-                                    &bond_partial_[2 * k], broken, nullptr, own);
+      for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k) {
+        const std::size_t b0 = k * reduction_block, b1 = std::min(nb, (k + 1) * reduction_block);
+        if (r.whole_block[k - mine.bond_blocks[0]])
+          bond_block<BondPass::direct>(b0, b1, &bond_partial_[2 * k], broken);
+        else
+          bond_block<BondPass::owned>(b0, b1, &bond_partial_[2 * k], broken, nullptr, own);
+      }
       bond_block<BondPass::ghost>(0, r.ghosts_after.size(), unused, none, nullptr, own,
                                   &r.ghosts_after);
     };
