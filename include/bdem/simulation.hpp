@@ -231,7 +231,9 @@ public:
     // parts. The boundary's per-particle work then runs on the thread that
     // owns the particles, not in the step's one-thread section (the rig's
     // platens: 8-10 us of a 250 us two-thread step on the default sample,
-    // 1.5 us after).
+    // 1.5 us after). During apply_part the position, velocity and spin
+    // columns may hold rows past sim.particles().size() (the team's halo):
+    // count the particles with size().
     std::function<void(Simulation&, std::size_t)> prepare_parts = {};
     std::function<void(Simulation&, std::size_t, std::size_t, std::size_t)> apply_part = {};
     // With parts: apply() after them reads and writes no particle (it sums
@@ -904,7 +906,8 @@ private:
     Vec3<S>* const force = P.force.data();
     Vec3<S>* const torque = P.torque.data();
     const Index* const bi = B.i.data();
-    const Index* const bj = B.j.data();
+    // (the owned pass reads another thread's j from its halo row: route_halo)
+    const Index* const bj = Pass == BondPass::owned ? team_j_.data() : B.j.data();
     const PairIndex* const pair = B.pair.data();
     const S* const length0 = B.length0.data();
     const S* const area_of = B.area.data();
@@ -1009,7 +1012,7 @@ private:
           const std::size_t n = std::min(BondBatch::size, b1 - k);
           if (!list) {
             prefetch_bond_rows(B, k + bond_prefetch_distance, Pass);
-            if (prefetch_partners) prefetch_bond_partners(B, k + BondBatch::size, Pass);
+            if (prefetch_partners) prefetch_bond_partners(B, bj, k + BondBatch::size, Pass);
           }
           batch_kernels_.kinematics(in, k, n, t);
           const unsigned by_law =
@@ -1096,17 +1099,17 @@ private:
   // hardware prefetcher's reach. One batch ahead: the bond rows are
   // already in the cache then (prefetch_bond_rows); 8 to 48 rows gave the
   // same (docs/PERFORMANCE.md, section 2.11).
-  void prefetch_bond_partners(const Bonds& B, std::size_t first, BondPass pass) {
+  void prefetch_bond_partners(const Bonds& B, const Index* j_of, std::size_t first, BondPass pass) {
     constexpr std::size_t m = BondBatch::size;
     if (first + m > B.size()) return;
-    const Index* const bj = B.j.data() + first;
+    const Index* const bj = j_of + first;
     const auto& P = particles_;
     for (std::size_t q = 0; q < m; ++q) {
       const Index j = bj[q];
       prefetch_row(P.position.data() + j);
       prefetch_row(P.velocity.data() + j);
       prefetch_row(P.spin.data() + j);
-      if (pass == BondPass::arrays) continue;  // (forces go to the bond's own rows)
+      if (pass == BondPass::arrays || j >= P.size()) continue;  // (forces: the bond's rows; a halo row has none)
       prefetch_row<true>(P.force.data() + j);
       prefetch_row<true>(P.torque.data() + j);
     }
@@ -1483,7 +1486,20 @@ private:
     // block runs as BondPass::direct (the same additions without the owner
     // tests: about 2 % of the pass, docs/PERFORMANCE.md, section 2.15).
     std::vector<std::uint8_t> whole_block;
+    // The halo: t copies its particles push_from[k] (position, velocity,
+    // spin) to the rows push_to[k] past the particles, where another thread
+    // reads them in the pass (its own bonds' j through team_j_, its ghosts'
+    // i and j): a line a thread wrote moves to the core that reads it
+    // (docs/PERFORMANCE.md, section 2.15), so a thread that read another's
+    // particles in place would take their lines from it for the rest of the
+    // step. Each thread's halo rows start on a line of their own.
+    std::vector<Index> push_from, push_to;
   };
+  // Where each thread's halo rows start (the last entry: the rows in all),
+  // and the j of every bond with a j of another thread renamed to the
+  // halo row that holds its copy for the bond's thread.
+  std::vector<std::size_t> halo_rows_;
+  std::vector<Index> team_j_;
   // The terms of thread t's first particles (integrate_run) added to the
   // sums of the block they belong to, after those of the threads before t.
   void append_integrator_tail(std::size_t t) {
@@ -1549,7 +1565,76 @@ private:
       r.ghosts_before = bonds_.rows(r.before);
       r.ghosts_after = bonds_.rows(r.after);
     }
+    route_halo(threads, owner_of);
     team_routes_valid_ = true;
+  }
+
+  // The halo of every thread (TeamRoutes::push_from): the particles of
+  // other threads its pass reads, sorted, each given a row past the
+  // particles; its bonds' j and its ghosts' i and j renamed to those rows.
+  template <class OwnerOf>
+  void route_halo(std::size_t threads, const OwnerOf& owner_of) {
+    const std::size_t n = particles_.size();
+    constexpr std::size_t line_rows = 8;  // (8 rows of 24 bytes: whole lines)
+    auto pad = [](std::size_t r) { return (r + line_rows - 1) / line_rows * line_rows + line_rows; };
+    halo_rows_.assign(threads + 1, 0);
+    team_j_.assign(bonds_.j.begin(), bonds_.j.end());
+    std::vector<Index> reads, row_of(n);
+    std::size_t row = pad(n);
+    for (std::size_t t = 0; t < threads; ++t) {
+      TeamRoutes& r = team_routes_[t];
+      auto remote = [&](Index p) { return owner_of(p) != t; };
+      reads.clear();
+      for (std::size_t b = r.bonds[0]; b < r.bonds[1]; ++b)
+        if (remote(bonds_.j[b])) reads.push_back(bonds_.j[b]);
+      for (const Bonds* g : {&r.ghosts_before, &r.ghosts_after})
+        for (std::size_t k = 0; k < g->size(); ++k)
+          for (Index p : {g->i[k], g->j[k]})
+            if (remote(p)) reads.push_back(p);
+      std::sort(reads.begin(), reads.end());
+      reads.erase(std::unique(reads.begin(), reads.end()), reads.end());
+      halo_rows_[t] = row;
+      for (Index p : reads) {
+        row_of[p] = Index(row);
+        TeamRoutes& from = team_routes_[owner_of(p)];
+        from.push_from.push_back(p);
+        from.push_to.push_back(Index(row++));
+      }
+      for (std::size_t b = r.bonds[0]; b < r.bonds[1]; ++b)
+        if (remote(bonds_.j[b])) team_j_[b] = row_of[bonds_.j[b]];
+      for (Bonds* g : {&r.ghosts_before, &r.ghosts_after})
+        for (std::size_t k = 0; k < g->size(); ++k) {
+          if (remote(g->i[k])) g->i[k] = row_of[g->i[k]];
+          if (remote(g->j[k])) g->j[k] = row_of[g->j[k]];
+        }
+      row = pad(row);
+    }
+    halo_rows_[threads] = row;
+    // (capacity now, so that growing the columns in a step moves no data
+    // and keeps the pointers a boundary may hold from prepare_parts)
+    for (auto* c : {&particles_.position, &particles_.velocity, &particles_.spin}) c->reserve(row);
+  }
+  // The particle columns the pass reads, with the halo rows (during the
+  // team's region only: outside a step every column has size() rows).
+  void grow_halo_rows() {
+    const std::size_t rows = halo_rows_.empty() ? particles_.size() : halo_rows_.back();
+    for (auto* c : {&particles_.position, &particles_.velocity, &particles_.spin}) c->resize(rows);
+  }
+  void drop_halo_rows() {
+    for (auto* c : {&particles_.position, &particles_.velocity, &particles_.spin})
+      c->resize(particles_.size());
+  }
+  void push_halo(std::size_t t) {
+    const TeamRoutes& r = team_routes_[t];
+    Vec3<S>* const x = particles_.position.data();
+    Vec3<S>* const v = particles_.velocity.data();
+    Vec3<S>* const w = particles_.spin.data();
+    for (std::size_t k = 0; k < r.push_from.size(); ++k) {
+      const Index p = r.push_from[k], q = r.push_to[k];
+      x[q] = x[p];
+      v[q] = v[p];
+      w[q] = w[p];
+    }
   }
 
   // advance_block(..., partial, terms): each particle's terms (integrate_run).
@@ -1738,13 +1823,18 @@ private:
         if (boundary.apply_part) boundary.prepare_parts(*this, std::size_t(threads));
       const bool late_boundaries = std::all_of(
           boundaries_.begin(), boundaries_.end(), [](const Boundary& b) { return b.apply_part && b.sums_only; });
+      if (owned_pass) grow_halo_rows();
 #pragma omp parallel num_threads(threads)
       {
         const std::size_t t = std::size_t(omp_get_thread_num());
         auto& broken = team_broken_[t];
         const TeamShare& mine = team_share_[t];
         if (owned_pass) {
-          const auto busy_from = std::chrono::steady_clock::now();
+          auto busy_from = std::chrono::steady_clock::now();
+          push_halo(t);
+          const auto pushed = std::chrono::steady_clock::now();
+#pragma omp barrier
+          busy_from += std::chrono::steady_clock::now() - pushed;  // (not the wait)
           owned_bonds_and_contacts(t, broken);
           owned_busy_[t] +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_from).count();
@@ -1790,6 +1880,7 @@ private:
         }
         if constexpr (integrator_has_blocks) integrate_run(t, p0, p1);
       }
+      if (owned_pass) drop_halo_rows();
       if (late_boundaries) boundaries();
 #endif
     }

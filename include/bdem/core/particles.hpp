@@ -17,6 +17,11 @@ struct MotionBound {
   std::uint64_t epoch = 0;
 };
 
+// Between steps every column has size() rows. Inside a team step the
+// engine appends halo rows to position, velocity and spin (copies of
+// particles that another thread reads: Simulation::route_halo) and drops
+// them at the end of the team's region: a boundary that runs in the step
+// counts the particles with size(), not with a column's size.
 template <class S = double>
 class ParticleStore {
 public:
