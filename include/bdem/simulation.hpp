@@ -1833,7 +1833,7 @@ private:
           auto busy_from = std::chrono::steady_clock::now();
           push_halo(t);
           const auto pushed = std::chrono::steady_clock::now();
-#pragma omp barrier
+          team_barrier_.wait(unsigned(threads));
           busy_from += std::chrono::steady_clock::now() - pushed;  // (not the wait)
           owned_bonds_and_contacts(t, broken);
           owned_busy_[t] +=
@@ -1849,13 +1849,13 @@ private:
             broke = 1;
           }
           if (timed) {
-#pragma omp barrier
+            team_barrier_.wait(unsigned(threads));
 #pragma omp master
             t_bonds = std::chrono::steady_clock::now();
           }
           for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k) contacts(k);
         }
-#pragma omp barrier
+        team_barrier_.wait(unsigned(threads));
         if (timed && owned_pass) {
 #pragma omp master
           t_bonds = std::chrono::steady_clock::now();
@@ -1872,7 +1872,7 @@ private:
         for (auto& boundary : boundaries_)
           if (boundary.apply_part) boundary.apply_part(*this, t, p0, p1);
         if (!late_boundaries) {
-#pragma omp barrier
+          team_barrier_.wait(unsigned(threads));
 #pragma omp single
           boundaries();
         } else if (timed && t == 0) {
@@ -1953,6 +1953,7 @@ private:
   std::vector<PairIndex> contact_pair_;
   bool bond_incidence_valid_ = false, contact_lists_valid_ = false, contact_incidence_valid_ = false;
   bool team_routes_valid_ = false;
+  SpinBarrier team_barrier_;  // (the team step's waits)
   std::vector<std::size_t> owned_split_;  // bond-block boundaries of the owned pass
   std::vector<double> owned_busy_;        // seconds per thread in the owned pass since the last rebalance
   std::uint32_t owned_busy_steps_ = 0;
