@@ -1653,10 +1653,12 @@ private:
   // step's active list run side by side, then (only in a step that broke
   // bonds) one thread records the breakages and evaluates the contacts
   // they free, then every particle gathers its forces, one thread runs the
-  // boundaries, and the team integrates. Two barriers in a step without
-  // breakage, besides the region's own fork and join; one when every
-  // boundary runs in parts and then only sums them (Boundary::sums_only):
-  // the team then integrates at once, and the sums run after the join.
+  // boundaries, and the team integrates. Two waits (SpinBarrier) in a step
+  // without breakage, besides the region's own fork and join; one when
+  // every boundary runs in parts and then only sums them
+  // (Boundary::sums_only): the team then integrates at once, and the sums
+  // run after the join. The owned pass waits once more, first, for the
+  // halo rows (route_halo).
   // The scheme of a team step. automatic: both run (bit-identical results)
   // in alternating rounds over the first team steps, and the one with the
   // shorter median round is kept: which is faster depends on the sample
