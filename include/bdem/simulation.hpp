@@ -1629,12 +1629,16 @@ private:
     Vec3<S>* const x = particles_.position.data();
     Vec3<S>* const v = particles_.velocity.data();
     Vec3<S>* const w = particles_.spin.data();
+    // (past the cache: the reader's core holds these rows from the step
+    // before, and an ordinary store would fetch each line back from it
+    // first; 1-2 % of the default two-thread step, docs/PERFORMANCE.md 2.15)
     for (std::size_t k = 0; k < r.push_from.size(); ++k) {
       const Index p = r.push_from[k], q = r.push_to[k];
-      x[q] = x[p];
-      v[q] = v[p];
-      w[q] = w[p];
+      stream_row(x[q], x[p]);
+      stream_row(v[q], v[p]);
+      stream_row(w[q], w[p]);
     }
+    stream_fence();
   }
 
   // advance_block(..., partial, terms): each particle's terms (integrate_run).

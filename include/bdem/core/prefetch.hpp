@@ -8,7 +8,14 @@
 // arithmetic (docs/PERFORMANCE.md, section 2.9). A hint for each cache line
 // of the rows a few batches ahead lets the loads overlap the arithmetic. A
 // prefetch never faults and changes no result.
+#include <bit>
 #include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace bdem {
 
@@ -39,6 +46,27 @@ inline void prefetch_row([[maybe_unused]] const T* p) {
   const char* const begin = reinterpret_cast<const char*>(p);
   __builtin_prefetch(begin, ForWrite ? 1 : 0, 3);
   __builtin_prefetch(begin + sizeof(T) - 1, ForWrite ? 1 : 0, 3);  // (the same line, mostly)
+#endif
+}
+
+// Writes a row of doubles to memory past the cache (non-temporal stores):
+// for rows that another core holds and reads next, which an ordinary store
+// would first fetch back from it. stream_fence() after the last one, before
+// the other core is told to read (the stores are weakly ordered).
+template <class Row>
+inline void stream_row(Row& to, const Row& from) {
+#if defined(__x86_64__)
+  if constexpr (std::is_same_v<std::remove_cvref_t<decltype(from[0])>, double>) {
+    auto* const d = reinterpret_cast<long long*>(to.data());
+    for (int k = 0; k < int(from.size()); ++k) _mm_stream_si64(d + k, std::bit_cast<long long>(from[k]));
+    return;
+  }
+#endif
+  to = from;
+}
+inline void stream_fence() {
+#if defined(__x86_64__)
+  _mm_sfence();
 #endif
 }
 
