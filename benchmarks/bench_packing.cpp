@@ -7,6 +7,8 @@
 // time / (N log N), and the growth exponent between sizes (1: linear).
 //
 //   bench_packing [--max N] [--sizes N1,N2,...] [--no-paper] [--threads T]
+#include "bench_options.hpp"
+
 #include <bdem/packing/generator.hpp>
 #include <bdem/packing/statistics.hpp>
 
@@ -81,31 +83,27 @@ void print(const Row& r, const Row* previous) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   std::vector<double> sizes = {1e3, 1e4, 1e5, 1e6};
   bool paper = true;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    if (a == "--max" && k + 1 < argc) {
-      const double m = std::atof(argv[++k]);
+  bench::Options args(argc, argv, "bench_packing [--max N] [--sizes N1,N2,...] [--no-paper] [--threads T]");
+  while (args.next()) {
+    if (args.is("--max")) {
+      const double m = args.number();
       sizes.clear();
       for (double n = 1e3; n <= m * 1.0001; n *= 10) sizes.push_back(n);
-    } else if (a == "--sizes" && k + 1 < argc) {
-      sizes.clear();
-      std::stringstream ss(argv[++k]);
-      std::string item;
-      while (std::getline(ss, item, ',')) sizes.push_back(std::atof(item.c_str()));
-    } else if (a == "--no-paper") {
+    } else if (args.is("--sizes")) {
+      sizes = args.numbers();
+    } else if (args.is("--no-paper")) {
       paper = false;
-    } else if (a == "--threads" && k + 1 < argc) {
+    } else if (args.is("--threads")) {
+      [[maybe_unused]] const long t = args.integer();
 #if defined(_OPENMP)
-      omp_set_num_threads(std::atoi(argv[++k]));
-#else
-      ++k;
+      if (t < 1) args.fail("expected at least 1");
+      omp_set_num_threads(int(t));
 #endif
     } else {
-      std::printf("usage: bench_packing [--max N] [--sizes N1,N2,...] [--no-paper] [--threads T]\n");
-      return a == "--help" ? 0 : 1;
+      args.unknown();
     }
   }
   int threads = 1;
@@ -162,4 +160,7 @@ int main(int argc, char** argv) {
                 r.n, r.seconds, r.cpu, r.iterations, r.builds, r.solid, 100 * r.grading);
   }
   return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "bench_packing: %s\n", e.what());
+  return 1;
 }

@@ -15,6 +15,8 @@
 // E (secant 10-40 % of the peak), f_c, eps_c, the largest kinetic/elastic
 // energy ratio past 0.2 eps_c, and the largest stress deviation from the
 // reference curve over the grid, relative to its f_c.
+#include "bench_options.hpp"
+
 #include <bdem/concrete.hpp>
 #include <bdem/io/packing_text.hpp>
 #include <bdem/packing/generator.hpp>
@@ -66,18 +68,16 @@ struct Result {
 int main(int argc, char** argv) try {
   double rate = 1.0, final_strain = 4e-3;
   std::string cache = ".", list = "uniform:1,uniform:4,uniform:16,target:2,target:4,adaptive", curves;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw bdem::Error("option " + a + ": expected a value");
-      return argv[++k];
-    };
-    if (a == "--rate") rate = std::stod(value());
-    else if (a == "--strain") final_strain = std::stod(value());
-    else if (a == "--packing-cache") cache = value();
-    else if (a == "--configs") list = value();
-    else if (a == "--curves") curves = value();
-    else throw bdem::Error("unknown option '" + a + "'");
+  bench::Options args(argc, argv,
+                      "bench_quasi_static [--rate R] [--strain E] [--packing-cache DIR] "
+                      "[--configs uniform:F,target:F,adaptive,...] [--curves FILE]");
+  while (args.next()) {
+    if (args.is("--rate")) rate = args.number();
+    else if (args.is("--strain")) final_strain = args.number();
+    else if (args.is("--packing-cache")) cache = args.text();
+    else if (args.is("--configs")) list = args.text();
+    else if (args.is("--curves")) curves = args.text();
+    else args.unknown();
   }
   std::vector<Config> configs;
   {

@@ -34,6 +34,8 @@
 // reads one instead (examples/data/default_packing.txt is the default
 // cyclic sample). Bonds by Eq. 1 with gamma = --gamma (default 0.5, as the
 // default cyclic configuration).
+#include "bench_options.hpp"
+
 #include <bdem/concrete.hpp>
 #include <bdem/io/packing_text.hpp>
 #include <bdem/packing/generator.hpp>
@@ -77,36 +79,32 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw bdem::Error("option " + a + ": expected a value");
-      return argv[++k];
-    };
-    if (a == "--scale") o.scale = std::stod(value());
-    else if (a == "--steps") o.steps = std::stol(value());
-    else if (a == "--repeat") o.repeat = std::stol(value());
-    else if (a == "--warmup") o.warmup = std::stol(value());
-    else if (a == "--threads") {
+  bench::Options args(argc, argv,
+                      "bench_step [--scale S] [--steps K] [--repeat R] [--warmup W] [--threads T[,T2...]] "
+                      "[--shuffle] [--no-reorder] [--packing-cache DIR] [--seed N] [--packing FILE] "
+                      "[--gamma G] [--scheme S] [--phases] [--vector-width W]");
+  while (args.next()) {
+    if (args.is("--scale")) o.scale = args.number();
+    else if (args.is("--steps")) o.steps = args.integer();
+    else if (args.is("--repeat")) o.repeat = args.integer();
+    else if (args.is("--warmup")) o.warmup = args.integer();
+    else if (args.is("--threads")) {
       o.threads.clear();
-      std::string list = value();
-      for (std::size_t at = 0; at <= list.size();) {
-        const std::size_t comma = std::min(list.find(',', at), list.size());
-        o.threads.push_back(std::stoi(list.substr(at, comma - at)));
-        if (o.threads.back() < 1) throw bdem::Error("--threads: counts of at least 1");
-        at = comma + 1;
+      for (double t : args.numbers()) {
+        if (t < 1 || t != double(int(t))) args.fail("thread counts are whole numbers of at least 1");
+        o.threads.push_back(int(t));
       }
     }
-    else if (a == "--shuffle") o.shuffle = true;
-    else if (a == "--no-reorder") o.reorder = false;
-    else if (a == "--phases") o.phases = true;
-    else if (a == "--scheme") o.scheme = value();
-    else if (a == "--packing") o.packing = value();
-    else if (a == "--gamma") o.gamma = std::stod(value());
-    else if (a == "--packing-cache") o.cache = value();
-    else if (a == "--seed") o.seed = std::stoull(value());
-    else if (a == "--vector-width") o.vector_width = unsigned(std::stoul(value()));
-    else throw bdem::Error("unknown option '" + a + "'");
+    else if (args.is("--shuffle")) o.shuffle = true;
+    else if (args.is("--no-reorder")) o.reorder = false;
+    else if (args.is("--phases")) o.phases = true;
+    else if (args.is("--scheme")) o.scheme = args.text();
+    else if (args.is("--packing")) o.packing = args.text();
+    else if (args.is("--gamma")) o.gamma = args.number();
+    else if (args.is("--packing-cache")) o.cache = args.text();
+    else if (args.is("--seed")) o.seed = std::uint64_t(args.integer());
+    else if (args.is("--vector-width")) o.vector_width = unsigned(args.integer());
+    else args.unknown();
   }
   return o;
 }
