@@ -1612,31 +1612,28 @@ private:
     halo_rows_[threads] = row;
     // (capacity now, so that growing the columns in a step moves no data
     // and keeps the pointers a boundary may hold from prepare_parts)
-    for (auto* c : {&particles_.position, &particles_.velocity, &particles_.spin}) c->reserve(row);
+    for (auto* c : halo_columns()) c->reserve(row);
   }
-  // The particle columns the pass reads, with the halo rows (during the
-  // team's region only: outside a step every column has size() rows).
+  // The particle columns the pass reads, which hold the halo rows (during
+  // the team's region only: outside a step every column has size() rows).
+  std::array<Vec3Column<S>*, 3> halo_columns() {
+    return {&particles_.position, &particles_.velocity, &particles_.spin};
+  }
   void grow_halo_rows() {
     const std::size_t rows = halo_rows_.empty() ? particles_.size() : halo_rows_.back();
-    for (auto* c : {&particles_.position, &particles_.velocity, &particles_.spin}) c->resize(rows);
+    for (auto* c : halo_columns()) c->resize(rows);
   }
   void drop_halo_rows() {
-    for (auto* c : {&particles_.position, &particles_.velocity, &particles_.spin})
-      c->resize(particles_.size());
+    for (auto* c : halo_columns()) c->resize(particles_.size());
   }
   void push_halo(std::size_t t) {
     const TeamRoutes& r = team_routes_[t];
-    Vec3<S>* const x = particles_.position.data();
-    Vec3<S>* const v = particles_.velocity.data();
-    Vec3<S>* const w = particles_.spin.data();
     // (past the cache: the reader's core holds these rows from the step
     // before, and an ordinary store would fetch each line back from it
     // first; 1-2 % of the default two-thread step, docs/PERFORMANCE.md 2.15)
-    for (std::size_t k = 0; k < r.push_from.size(); ++k) {
-      const Index p = r.push_from[k], q = r.push_to[k];
-      stream_row(x[q], x[p]);
-      stream_row(v[q], v[p]);
-      stream_row(w[q], w[p]);
+    for (auto* c : halo_columns()) {
+      Vec3<S>* const rows = c->data();
+      for (std::size_t k = 0; k < r.push_from.size(); ++k) stream_row(rows[r.push_to[k]], rows[r.push_from[k]]);
     }
     stream_fence();
   }

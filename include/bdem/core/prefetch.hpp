@@ -10,7 +10,6 @@
 // prefetch never faults and changes no result.
 #include <bit>
 #include <cstddef>
-#include <cstdint>
 #include <type_traits>
 
 #if defined(__x86_64__)
