@@ -10,6 +10,7 @@
 //  * a thread's integration that begins inside a block (its per-particle
 //    terms) gives the block's one-thread sums;
 //  * the bond kernel's vector widths give the bits of the scalar kernel;
+//  * run_while's steps in one region give the bits of a loop of step();
 //  * the platen's parallel scan gives bit-identical forces and sums;
 //  * reordering the particles along a space-filling curve changes nothing
 //    but round-off, keeps contact history, and refuses boundaries that
@@ -21,6 +22,7 @@
 #include <bdem/rig/compression_rig.hpp>
 
 #include <cstring>
+#include <functional>
 #include <map>
 #include <random>
 #include <utility>
@@ -77,9 +79,10 @@ struct Outcome {
 // team may move it; confine: a plain boundary (no parts) besides the rig's,
 // which pushes the particles of the outer shell towards the axis, so the
 // team must run the boundaries between the forces and the integration.
+// drive: runs the steps instead of sim.run(steps).
 Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vector_width = 0,
               double strain_rate = 60, double split_fraction = 0, bool rebalance = true,
-              bool confine = false) {
+              bool confine = false, const std::function<void(Sim&)>& drive = {}) {
   set_threads(threads);
   const ConcreteParameters model;
   SimulationSettings<double> ss;
@@ -106,7 +109,10 @@ Outcome crush(int threads, ForceScheme scheme, std::uint64_t steps, unsigned vec
         if (r > 0.012) p.force[k] -= 20.0 * (r - 0.012) / r * Vec3<double>(p.position[k].x(), p.position[k].y(), 0);
       }
     });
-  sim.run(steps);
+  if (drive)
+    drive(sim);
+  else
+    sim.run(steps);
   o.split_after = sim.owned_split();
   o.particles = sim.particles();
   o.energy = sim.energy();
@@ -180,6 +186,65 @@ void thread_count_independence() {
   const Outcome slow_chosen = crush(2, ForceScheme::automatic, trial, 0, 3);
   CHECK(slow_direct.broken.empty());
   CHECK(same(slow_direct, slow_chosen));
+}
+
+// run_while keeps a team in one OpenMP region from step to step
+// (Simulation::team_region): the bits of a loop of step(), which forks a
+// region each step; more() runs once after every step, and a change it
+// makes to the particles reaches the next step (the halo rows are copied
+// at each step's start); an exception it throws leaves the region and the
+// run between two steps, and the run can go on from there.
+void run_while_region() {
+  const std::uint64_t steps = 900, nudge_at = 300, throw_at = 200;
+  auto step_loop = [&](Sim& s) {
+    for (std::uint64_t k = 0; k < steps; ++k) s.step();
+  };
+  auto nudge = [&](Sim& s) {
+    if (s.step_count() == nudge_at)
+      for (std::size_t k = 0; k < s.particles().size(); k += 7) s.particles().velocity[k].z() += 1e-3;
+  };
+  std::uint64_t calls = 0;
+  bool counted = true;
+  const Outcome region = crush(2, ForceScheme::owned, steps, 0, 60, 0, true, false, [&](Sim& s) {
+    s.run_while([&] {
+      counted = counted && ++calls == s.step_count();
+      return s.step_count() < steps;
+    });
+  });
+  const Outcome forked = crush(2, ForceScheme::owned, steps, 0, 60, 0, true, false, step_loop);
+  CHECK(region.broken.size() > 20);  // (breakage and its rebuilds ran in the run)
+  CHECK(counted && calls == steps);
+  CHECK(same(region, forked));
+  const Outcome nudged_region = crush(2, ForceScheme::owned, steps, 0, 60, 0, true, false, [&](Sim& s) {
+    s.run_while([&] {
+      nudge(s);
+      return s.step_count() < steps;
+    });
+  });
+  const Outcome nudged_forked = crush(2, ForceScheme::owned, steps, 0, 60, 0, true, false, [&](Sim& s) {
+    for (std::uint64_t k = 0; k < steps; ++k) {
+      s.step();
+      nudge(s);
+    }
+  });
+  CHECK(!same_bits(nudged_forked.particles.position, forked.particles.position));  // (the nudge acted)
+  CHECK(same(nudged_region, nudged_forked));
+  bool thrown = false;
+  std::uint64_t thrown_at = 0;
+  const Outcome resumed = crush(2, ForceScheme::owned, steps, 0, 60, 0, true, false, [&](Sim& s) {
+    try {
+      s.run_while([&] {
+        if (s.step_count() == throw_at) throw std::runtime_error("stop here");
+        return true;
+      });
+    } catch (const std::runtime_error&) {
+      thrown = true;
+      thrown_at = s.step_count();
+    }
+    s.run(steps - s.step_count());
+  });
+  CHECK(thrown && thrown_at == throw_at);
+  CHECK(same(resumed, region));
 }
 
 // A boundary without parts (it changes forces) keeps the team's one-thread
@@ -530,6 +595,7 @@ void renumber_turns_direction_dependent_state() {
 
 int main() {
   integrator_terms();
+  run_while_region();
   plain_boundary_in_team();
   thread_count_independence();
   owned_split_independence();

@@ -55,6 +55,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -392,48 +393,52 @@ public:
     if (!candidates_valid_ || needs_rebuild()) rebuild_candidates();
     if (dt_ <= S(0)) choose_time_step();
     clock.lap(PhaseTimes::neighbours);
-    const std::size_t work = bonds_.size() + contacts_.size();
-    const int threads = settings_.force_scheme == ForceScheme::direct
-                            ? 1
-                            : team_size(work, parallel_min_interactions);
-    const IntegratorSettings<S> integ{settings_.local_damping, settings_.gravity, batch_kernels_.width};
+    const int threads = step_threads(team_size(bonds_.size() + contacts_.size(), parallel_min_interactions));
     StepReport<S> report;
     if (threads > 1 || settings_.force_scheme == ForceScheme::gather) {
-      report = team_step(threads, team_scheme(threads), integ, clock);
+      TeamStep team = team_start(threads);
+      if (threads > 1) {
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads)
+        team_thread(team, std::size_t(omp_get_thread_num()));
+#endif
+      } else {
+        team_alone(team);
+      }
+      report = team_finish(team, clock);
     } else {
       direct_forces(clock);
       for (auto& boundary : boundaries_) boundary.apply(*this);
       clock.lap(PhaseTimes::boundaries);
-      report = IntegratorType::advance(particles_, dt_, integ);
+      report = IntegratorType::advance(particles_, dt_, integrator_settings());
     }
-    energy_.kinetic = report.kinetic_energy;
-    energy_.damping_dissipated += report.damping_work;
-    energy_.gravity_work += report.gravity_work;
-    moved_bound_ += report.max_displacement;
-    motion_.moved += report.max_displacement;
-    last_report_ = report;
-    ++step_;
-    // Energy the sample holds before any loading (overlaps of the packing),
-    // for the kinetic-energy guard.
-    if (step_ == 1) initial_energy_ = energy_.contact_stored + energy_.boundary_stored;
-    if (settings_.adaptive_time_step && !dt_forced_) {
-      if (bonds_broke_) renew_time_step_ = true;
-      if (renew_time_step_ && step_ >= last_estimate_ + settings_.time_step_interval) {
-        choose_time_step();
-        renew_time_step_ = false;
-      }
-    }
-    bonds_broke_ = false;
-    time_ += dt_;
-    clock.lap(PhaseTimes::integrate);
-    for (auto& [every, observer] : observers_)
-      if (step_ % every == 0) observer(*this);
-    clock.lap(PhaseTimes::observers);
-    if (timing_) ++times_.steps;
+    finish_step(report, clock);
   }
 
   void run(std::uint64_t steps) {
-    for (std::uint64_t s = 0; s < steps; ++s) step();
+    if (steps == 0) return;
+    std::uint64_t done = 0;
+    run_while([&] { return ++done < steps; });
+  }
+
+  // Steps until more(), called after every step, returns false. Team
+  // steps in a row share one OpenMP region: between two of them the team
+  // waits on a barrier while the master thread ends the step, calls more()
+  // and starts the next one. That saves the region's fork and join, which
+  // cost GOMP about 5 us a step against 1 us for the two waits
+  // (docs/PERFORMANCE.md, section 2.16). A step that needs the runtime
+  // outside a region (a neighbour rebuild, the first step's time-step
+  // choice, another team size) runs between two regions. more() runs on
+  // the master thread inside the region: an OpenMP loop it starts runs on
+  // one thread, and it may not start a step itself.
+  template <class More>
+  void run_while(More&& more) {
+    for (;;) {
+      const int team = region_team(max_team());
+      if (team > 1 && !team_region(team, more)) return;
+      step();
+      if (!more()) return;
+    }
   }
 
   // Sorts the particles along a space-filling curve (core/reorder.hpp) and
@@ -1690,14 +1695,134 @@ private:
     return (k / scheme_trial_round) % 2 ? ForceScheme::owned : ForceScheme::gather;
   }
 
-  StepReport<S> team_step(int threads, ForceScheme scheme, const IntegratorSettings<S>& integ,
-                          Clock& clock) {
-    const std::size_t n = particles_.size();
-    const bool owned_pass = threads > 1 && scheme == ForceScheme::owned;
-    if (!owned_pass) ensure_bond_incidence();
+  // What one team step carries from its start (serial) through the
+  // region (every thread) to its finish (serial).
+  struct TeamStep {
+    int threads = 1;
+    bool owned_pass = false, timed = false, late_boundaries = false;
+    std::size_t n = 0, nb = 0, bond_blocks = 0, particle_blocks = 0, contact_blocks = 0;
+    IntegratorSettings<S> integ{};
+    std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{}, t_gathered{};
+    int broke = 0;  // (set inside the region only, atomically)
+  };
+
+  IntegratorSettings<S> integrator_settings() const {
+    return {settings_.local_damping, settings_.gravity, batch_kernels_.width};
+  }
+  // The threads of a step for a team of `available` (1: the direct path).
+  int step_threads(int available) const {
+    return settings_.force_scheme == ForceScheme::direct ? 1 : available;
+  }
+  // The threads an OpenMP region would get here (1 inside a region).
+  static int max_team() {
+#ifdef _OPENMP
+    return omp_in_parallel() ? 1 : omp_get_max_threads();
+#else
+    return 1;
+#endif
+  }
+  // The team of the next step if it can run inside a region of
+  // `max_threads` (neighbours valid, time step chosen), else 1.
+  int region_team(int max_threads) {
+    if (max_threads <= 1 || !candidates_valid_ || dt_ <= S(0) || needs_rebuild()) return 1;
+    return step_threads(
+        team_size_of(max_threads, bonds_.size() + contacts_.size(), parallel_min_interactions));
+  }
+
+  // After a step: the books, the clock of the step, adaptive time step, observers.
+  void finish_step(const StepReport<S>& report, Clock& clock) {
+    energy_.kinetic = report.kinetic_energy;
+    energy_.damping_dissipated += report.damping_work;
+    energy_.gravity_work += report.gravity_work;
+    moved_bound_ += report.max_displacement;
+    motion_.moved += report.max_displacement;
+    last_report_ = report;
+    ++step_;
+    // Energy the sample holds before any loading (overlaps of the packing),
+    // for the kinetic-energy guard.
+    if (step_ == 1) initial_energy_ = energy_.contact_stored + energy_.boundary_stored;
+    if (settings_.adaptive_time_step && !dt_forced_) {
+      if (bonds_broke_) renew_time_step_ = true;
+      if (renew_time_step_ && step_ >= last_estimate_ + settings_.time_step_interval) {
+        choose_time_step();
+        renew_time_step_ = false;
+      }
+    }
+    bonds_broke_ = false;
+    time_ += dt_;
+    clock.lap(PhaseTimes::integrate);
+    for (auto& [every, observer] : observers_)
+      if (step_ % every == 0) observer(*this);
+    clock.lap(PhaseTimes::observers);
+    if (timing_) ++times_.steps;
+  }
+
+  // The steps of run_while in one region of `threads`, while the next step
+  // fits it (region_team). Returns false once more() returned false, true
+  // when the next step must run outside a region.
+  template <class More>
+  bool team_region(int threads, More& more) {
+    bool stopped = false, go = false, started = false;
+    std::exception_ptr error;
+    TeamStep team;
+    Clock clock(nullptr);
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads)
+    {
+      const std::size_t t = std::size_t(omp_get_thread_num());
+      // (a smaller team than asked would never pass the barrier: leave)
+      const bool whole = omp_get_num_threads() == threads;
+      if (!whole && t == 0)
+        error = std::make_exception_ptr(Error(detail::concat(
+            "the OpenMP runtime gave ", omp_get_num_threads(), " threads for a team of ", threads,
+            "; set OMP_DYNAMIC=false or lower OMP_NUM_THREADS")));
+      while (whole) {
+        if (t == 0) {
+          go = false;
+          if (!error) {
+            try {
+              if (started) {
+                started = false;
+                finish_step(team_finish(team, clock), clock);
+                stopped = !more();
+              }
+              if (!stopped) {
+                clock = Clock(timing_ ? &times_ : nullptr);
+                if (region_team(threads) == threads) {
+                  clock.lap(PhaseTimes::neighbours);
+                  team = team_start(threads);
+                  started = go = true;
+                }
+              }
+            } catch (...) {
+              error = std::current_exception();
+            }
+          }
+        }
+        // (the master's writes above are seen by all after the wait)
+        team_barrier_.wait(unsigned(threads));
+        if (!go) break;
+        team_thread(team, t);
+        team_barrier_.wait(unsigned(threads));
+      }
+    }
+#endif
+    if (error) std::rethrow_exception(error);
+    return !stopped;
+  }
+
+  TeamStep team_start(int threads) {
+    TeamStep f;
+    f.threads = threads;
+    f.owned_pass = threads > 1 && team_scheme(threads) == ForceScheme::owned;
+    f.integ = integrator_settings();
+    f.timed = timing_;
+    const std::size_t n = f.n = particles_.size();
+    if (!f.owned_pass) ensure_bond_incidence();
     ensure_contact_lists(true);
-    const std::size_t nb = bonds_.size(), bond_blocks = block_count(nb);
-    bond_partial_.resize(2 * bond_blocks);
+    const std::size_t nb = f.nb = bonds_.size();
+    f.bond_blocks = block_count(nb);
+    bond_partial_.resize(2 * f.bond_blocks);
     strain_normal_.resize(nb);
     bond_force_.resize(nb);
     bond_torque_i_.resize(nb);
@@ -1708,208 +1833,212 @@ private:
     contact_energy_.resize(2 * contacts_.size());
     if (team_broken_.size() < std::size_t(threads)) team_broken_.resize(std::size_t(threads));
     for (auto& list : team_broken_) list.clear();
-    const std::size_t particle_blocks = block_count(n);
-    const std::size_t contact_blocks = block_count(active_.size());
-    integrator_partial_.resize(4 * particle_blocks);
+    f.particle_blocks = block_count(n);
+    f.contact_blocks = block_count(active_.size());
+    integrator_partial_.resize(4 * f.particle_blocks);
     breakages_.clear();
-    if (threads > 1) share_blocks(threads, particle_blocks, contact_blocks, owned_pass);
-    if (owned_pass) {
+    if (threads > 1) share_blocks(threads, f.particle_blocks, f.contact_blocks, f.owned_pass);
+    if (f.owned_pass) {
       if (owned_busy_.size() < std::size_t(threads)) owned_busy_.resize(std::size_t(threads), 0.0);
       route_bonds(std::size_t(threads));
     }
-    const bool timed = clock.on();
-    std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{}, t_gathered{};
-    [[maybe_unused]] int broke = 0;  // set inside the OpenMP region only
-    auto bonds = [&](std::size_t k, std::vector<Breakage>& broken) {
-      bond_block<BondPass::arrays>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
-                                   &bond_partial_[2 * k], broken);
-    };
-    // The owned pass of thread t (see TeamRoutes).
-    [[maybe_unused]] auto owned_bonds_and_contacts = [&](std::size_t t, std::vector<Breakage>& broken) {
-      TeamRoutes& r = team_routes_[t];
-      const TeamShare& mine = team_share_[t];
-      const Ownership own{Index(r.particles[0]), Index(r.particles[1])};
-      for (std::size_t p = r.particles[0]; p < r.particles[1]; ++p) {
-        particles_.force[p].setZero();
-        particles_.torque[p].setZero();
-      }
-      S unused[2];
-      std::vector<Breakage> none;  // (a ghost records nothing)
-      bond_block<BondPass::ghost>(0, r.ghosts_before.size(), unused, none, nullptr, own,
-                                  &r.ghosts_before);
-      for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k)
-        contact_block<false>(active_.data(), k * reduction_block,
-                             std::min(active_.size(), (k + 1) * reduction_block));
-      for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k) {
-        const std::size_t b0 = k * reduction_block, b1 = std::min(nb, (k + 1) * reduction_block);
-        if (r.whole_block[k - mine.bond_blocks[0]])
-          bond_block<BondPass::direct>(b0, b1, &bond_partial_[2 * k], broken);
-        else
-          bond_block<BondPass::owned>(b0, b1, &bond_partial_[2 * k], broken, nullptr, own);
-      }
-      bond_block<BondPass::ghost>(0, r.ghosts_after.size(), unused, none, nullptr, own,
-                                  &r.ghosts_after);
-    };
-    auto contacts = [&](std::size_t k) {
-      contact_block<false>(active_.data(), k * reduction_block,
-                           std::min(active_.size(), (k + 1) * reduction_block));
-    };
-    // One thread, once every thread is past the bonds and contacts.
-    auto breakage = [&] {
-      breakages_.clear();
-      for (const auto& list : team_broken_) breakages_.insert(breakages_.end(), list.begin(), list.end());
-      previous_active_ = active_;
-      record_broken();
-      ensure_contact_lists(true);
-      freed_.clear();
-      std::set_difference(active_.begin(), active_.end(), previous_active_.begin(),
-                          previous_active_.end(), std::back_inserter(freed_));
-      contact_block<false>(freed_.data(), 0, freed_.size());
-    };
-    // Particles [p0, p1): the owned pass added their bond forces already.
-    auto gather = [&](std::size_t p0, std::size_t p1) {
-      if (owned_pass)
-        gather_block<false>(p0, p1);
-      else
-        gather_block<true>(p0, p1);
-    };
-    auto boundaries = [&] {
-      if (timed) t_forces = std::chrono::steady_clock::now();
-      // The books and the bond rows as the one-thread path leaves them
-      // before the boundaries run (same sums in the same order).
-      sum_bond_partials(bond_blocks);
-      sum_contact_energy();
-      if (!breakages_.empty()) compact_broken();
-      for (auto& boundary : boundaries_) boundary.apply(*this);
-      if (timed) t_boundaries = std::chrono::steady_clock::now();
-    };
-    // Thread t's run [p0, p1) of particles: whole blocks write their sums;
-    // a run that begins inside a block (another thread began it) keeps its
-    // particles' terms one by one, added to that block's sums in particle
-    // order after the team (append_integrator_tail): the one-thread sums.
-    [[maybe_unused]] auto integrate_run = [&](std::size_t t, std::size_t p0, std::size_t p1) {
-      if constexpr (integrator_has_blocks) {
-        auto& tail = integrator_tails_[t];
-        std::size_t q = p0;
-        if (q < p1 && q % reduction_block != 0) {
-          const std::size_t e = std::min(p1, (q / reduction_block + 1) * reduction_block);
-          tail.resize(4 * (e - q));
-          if constexpr (integrator_has_terms) {
-            IntegratorType::advance_block(particles_, dt_, integ, q, e, nullptr, tail.data());
-          } else {
-            for (std::size_t r = q; r < e; ++r)
-              IntegratorType::advance_block(particles_, dt_, integ, r, r + 1, &tail[4 * (r - q)]);
-          }
-          q = e;
-        }
-        while (q < p1) {
-          const std::size_t k = q / reduction_block, e = std::min(p1, (k + 1) * reduction_block);
-          IntegratorType::advance_block(particles_, dt_, integ, q, e, &integrator_partial_[4 * k]);
-          q = e;
-        }
-      }
-    };
     if (integrator_tails_.size() < std::size_t(threads)) integrator_tails_.resize(std::size_t(threads));
     for (auto& tail : integrator_tails_) tail.clear();
-    if (threads <= 1) {
-      breakages_.clear();
-      for (std::size_t k = 0; k < bond_blocks; ++k) bonds(k, team_broken_[0]);
-      if (timed) t_bonds = std::chrono::steady_clock::now();
-      for (std::size_t k = 0; k < contact_blocks; ++k) contacts(k);
-      if (!team_broken_[0].empty()) breakage();
-      gather(0, n);
-      boundaries();
-      integrate_run(0, 0, n);
-    } else {
-#ifdef _OPENMP
+    if (threads > 1) {
       for (auto& boundary : boundaries_)
         if (boundary.apply_part) boundary.prepare_parts(*this, std::size_t(threads));
-      const bool late_boundaries = std::all_of(
-          boundaries_.begin(), boundaries_.end(), [](const Boundary& b) { return b.apply_part && b.sums_only; });
-      if (owned_pass) grow_halo_rows();
-#pragma omp parallel num_threads(threads)
-      {
-        const std::size_t t = std::size_t(omp_get_thread_num());
-        auto& broken = team_broken_[t];
-        const TeamShare& mine = team_share_[t];
-        if (owned_pass) {
-          auto busy_from = std::chrono::steady_clock::now();
-          push_halo(t);
-          const auto pushed = std::chrono::steady_clock::now();
-          team_barrier_.wait(unsigned(threads));
-          busy_from += std::chrono::steady_clock::now() - pushed;  // (not the wait)
-          owned_bonds_and_contacts(t, broken);
-          owned_busy_[t] +=
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_from).count();
-          if (!broken.empty()) {
-#pragma omp atomic write
-            broke = 1;
-          }
+      f.late_boundaries = std::all_of(boundaries_.begin(), boundaries_.end(), [](const Boundary& b) {
+        return b.apply_part && b.sums_only;
+      });
+      if (f.owned_pass) grow_halo_rows();
+    }
+    return f;
+  }
+
+  void team_bonds(std::size_t k, std::vector<Breakage>& broken, std::size_t nb) {
+    bond_block<BondPass::arrays>(k * reduction_block, std::min(nb, (k + 1) * reduction_block),
+                                 &bond_partial_[2 * k], broken);
+  }
+  void team_contacts(std::size_t k) {
+    contact_block<false>(active_.data(), k * reduction_block,
+                         std::min(active_.size(), (k + 1) * reduction_block));
+  }
+  // The owned pass of thread t (see TeamRoutes).
+  void owned_bonds_and_contacts(std::size_t t, std::vector<Breakage>& broken, std::size_t nb) {
+    TeamRoutes& r = team_routes_[t];
+    const TeamShare& mine = team_share_[t];
+    const Ownership own{Index(r.particles[0]), Index(r.particles[1])};
+    for (std::size_t p = r.particles[0]; p < r.particles[1]; ++p) {
+      particles_.force[p].setZero();
+      particles_.torque[p].setZero();
+    }
+    S unused[2];
+    std::vector<Breakage> none;  // (a ghost records nothing)
+    bond_block<BondPass::ghost>(0, r.ghosts_before.size(), unused, none, nullptr, own, &r.ghosts_before);
+    for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k) team_contacts(k);
+    for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k) {
+      const std::size_t b0 = k * reduction_block, b1 = std::min(nb, (k + 1) * reduction_block);
+      if (r.whole_block[k - mine.bond_blocks[0]])
+        bond_block<BondPass::direct>(b0, b1, &bond_partial_[2 * k], broken);
+      else
+        bond_block<BondPass::owned>(b0, b1, &bond_partial_[2 * k], broken, nullptr, own);
+    }
+    bond_block<BondPass::ghost>(0, r.ghosts_after.size(), unused, none, nullptr, own, &r.ghosts_after);
+  }
+  // One thread, once every thread is past the bonds and contacts.
+  void team_breakage() {
+    breakages_.clear();
+    for (const auto& list : team_broken_) breakages_.insert(breakages_.end(), list.begin(), list.end());
+    previous_active_ = active_;
+    record_broken();
+    ensure_contact_lists(true);
+    freed_.clear();
+    std::set_difference(active_.begin(), active_.end(), previous_active_.begin(),
+                        previous_active_.end(), std::back_inserter(freed_));
+    contact_block<false>(freed_.data(), 0, freed_.size());
+  }
+  // Particles [p0, p1): the owned pass added their bond forces already.
+  void team_gather(const TeamStep& f, std::size_t p0, std::size_t p1) {
+    if (f.owned_pass)
+      gather_block<false>(p0, p1);
+    else
+      gather_block<true>(p0, p1);
+  }
+  void team_boundaries(TeamStep& f) {
+    if (f.timed) f.t_forces = std::chrono::steady_clock::now();
+    // The books and the bond rows as the one-thread path leaves them
+    // before the boundaries run (same sums in the same order).
+    sum_bond_partials(f.bond_blocks);
+    sum_contact_energy();
+    if (!breakages_.empty()) compact_broken();
+    for (auto& boundary : boundaries_) boundary.apply(*this);
+    if (f.timed) f.t_boundaries = std::chrono::steady_clock::now();
+  }
+  // Thread t's run [p0, p1) of particles: whole blocks write their sums;
+  // a run that begins inside a block (another thread began it) keeps its
+  // particles' terms one by one, added to that block's sums in particle
+  // order after the team (append_integrator_tail): the one-thread sums.
+  void integrate_run(const TeamStep& f, std::size_t t, std::size_t p0, std::size_t p1) {
+    if constexpr (integrator_has_blocks) {
+      auto& tail = integrator_tails_[t];
+      std::size_t q = p0;
+      if (q < p1 && q % reduction_block != 0) {
+        const std::size_t e = std::min(p1, (q / reduction_block + 1) * reduction_block);
+        tail.resize(4 * (e - q));
+        if constexpr (integrator_has_terms) {
+          IntegratorType::advance_block(particles_, dt_, f.integ, q, e, nullptr, tail.data());
         } else {
-          for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k) bonds(k, broken);
-          if (!broken.empty()) {
-#pragma omp atomic write
-            broke = 1;
-          }
-          if (timed) {
-            team_barrier_.wait(unsigned(threads));
-#pragma omp master
-            t_bonds = std::chrono::steady_clock::now();
-          }
-          for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k) contacts(k);
+          for (std::size_t r = q; r < e; ++r)
+            IntegratorType::advance_block(particles_, dt_, f.integ, r, r + 1, &tail[4 * (r - q)]);
         }
-        team_barrier_.wait(unsigned(threads));
-        if (timed && owned_pass) {
-#pragma omp master
-          t_bonds = std::chrono::steady_clock::now();
-        }
-        int any;
-#pragma omp atomic read
-        any = broke;
-        if (any) {
-#pragma omp single
-          breakage();
-        }
-        const std::size_t p0 = mine.owned_particles[0], p1 = mine.owned_particles[1];
-        gather(p0, p1);
-        for (auto& boundary : boundaries_)
-          if (boundary.apply_part) boundary.apply_part(*this, t, p0, p1);
-        if (!late_boundaries) {
-          team_barrier_.wait(unsigned(threads));
-#pragma omp single
-          boundaries();
-        } else if (timed && t == 0) {
-          t_gathered = std::chrono::steady_clock::now();
-        }
-        if constexpr (integrator_has_blocks) integrate_run(t, p0, p1);
+        q = e;
       }
-      if (owned_pass) drop_halo_rows();
-      if (late_boundaries) boundaries();
+      while (q < p1) {
+        const std::size_t k = q / reduction_block, e = std::min(p1, (k + 1) * reduction_block);
+        IntegratorType::advance_block(particles_, dt_, f.integ, q, e, &integrator_partial_[4 * k]);
+        q = e;
+      }
+    } else {
+      (void)f, (void)t, (void)p0, (void)p1;
+    }
+  }
+
+  // A team step of one thread (ForceScheme::gather on one thread).
+  void team_alone(TeamStep& f) {
+    for (std::size_t k = 0; k < f.bond_blocks; ++k) team_bonds(k, team_broken_[0], f.nb);
+    if (f.timed) f.t_bonds = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < f.contact_blocks; ++k) team_contacts(k);
+    if (!team_broken_[0].empty()) team_breakage();
+    team_gather(f, 0, f.n);
+    team_boundaries(f);
+    integrate_run(f, 0, 0, f.n);
+  }
+
+  // Thread t's part of a team step, inside a region of f.threads.
+  void team_thread(TeamStep& f, std::size_t t) {
+#ifdef _OPENMP
+    const unsigned threads = unsigned(f.threads);
+    auto& broken = team_broken_[t];
+    const TeamShare& mine = team_share_[t];
+    if (f.owned_pass) {
+      auto busy_from = std::chrono::steady_clock::now();
+      push_halo(t);
+      const auto pushed = std::chrono::steady_clock::now();
+      team_barrier_.wait(threads);
+      busy_from += std::chrono::steady_clock::now() - pushed;  // (not the wait)
+      owned_bonds_and_contacts(t, broken, f.nb);
+      owned_busy_[t] += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_from).count();
+      if (!broken.empty()) {
+#pragma omp atomic write
+        f.broke = 1;
+      }
+    } else {
+      for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k) team_bonds(k, broken, f.nb);
+      if (!broken.empty()) {
+#pragma omp atomic write
+        f.broke = 1;
+      }
+      if (f.timed) {
+        team_barrier_.wait(threads);
+        if (t == 0) f.t_bonds = std::chrono::steady_clock::now();
+      }
+      for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k) team_contacts(k);
+    }
+    team_barrier_.wait(threads);
+    if (f.timed && f.owned_pass && t == 0) f.t_bonds = std::chrono::steady_clock::now();
+    int any;
+#pragma omp atomic read
+    any = f.broke;
+    if (any) {
+      if (t == 0) team_breakage();
+      team_barrier_.wait(threads);
+    }
+    const std::size_t p0 = mine.owned_particles[0], p1 = mine.owned_particles[1];
+    team_gather(f, p0, p1);
+    for (auto& boundary : boundaries_)
+      if (boundary.apply_part) boundary.apply_part(*this, t, p0, p1);
+    if (!f.late_boundaries) {
+      team_barrier_.wait(threads);
+      if (t == 0) team_boundaries(f);
+      team_barrier_.wait(threads);
+    } else if (f.timed && t == 0) {
+      f.t_gathered = std::chrono::steady_clock::now();
+    }
+    integrate_run(f, t, p0, p1);
+#else
+    (void)f, (void)t;
 #endif
+  }
+
+  StepReport<S> team_finish(TeamStep& f, Clock& clock) {
+    const std::size_t threads = std::size_t(f.threads);
+    if (threads > 1) {
+      if (f.owned_pass) drop_halo_rows();
+      if (f.late_boundaries) team_boundaries(f);
     }
     if constexpr (integrator_has_blocks)
-      for (std::size_t t = 1; t < std::size_t(threads); ++t) append_integrator_tail(t);
-    if (owned_pass) {
+      for (std::size_t t = 1; t < threads; ++t) append_integrator_tail(t);
+    if (f.owned_pass) {
       ghosts_current_at_ = step_ + 1;  // (the step the ghosts are ready for)
-      rebalance_owned_split(std::size_t(threads));
+      rebalance_owned_split(threads);
     }
     StepReport<S> report;
     if constexpr (integrator_has_blocks)
-      report = IntegratorType::reduce(integrator_partial_.data(), particle_blocks);
+      report = IntegratorType::reduce(integrator_partial_.data(), f.particle_blocks);
     else
-      report = IntegratorType::advance(particles_, dt_, integ);
-    if (timed) {
-      clock.split(PhaseTimes::bonds, t_bonds, PhaseTimes::contacts);
+      report = IntegratorType::advance(particles_, dt_, f.integ);
+    if (f.timed) {
+      clock.split(PhaseTimes::bonds, f.t_bonds, PhaseTimes::contacts);
       // (split put everything after t_bonds into contacts: move the
       // boundaries and the integration to their own phases.)
-      const double boundary_s = std::chrono::duration<double>(t_boundaries - t_forces).count();
+      const double boundary_s = std::chrono::duration<double>(f.t_boundaries - f.t_forces).count();
       // (after t_boundaries, or, with the boundaries run last, after the
       // gather and parts of thread 0 less the boundaries)
       const auto now = std::chrono::steady_clock::now();
       const double rest_s =
-          t_gathered != decltype(t_gathered){}
-              ? std::chrono::duration<double>(now - t_gathered).count() - boundary_s
-              : std::chrono::duration<double>(now - t_boundaries).count();
+          f.t_gathered != decltype(f.t_gathered){}
+              ? std::chrono::duration<double>(now - f.t_gathered).count() - boundary_s
+              : std::chrono::duration<double>(now - f.t_boundaries).count();
       times_.seconds[PhaseTimes::contacts] -= boundary_s + rest_s;
       times_.seconds[PhaseTimes::boundaries] += boundary_s;
       times_.seconds[PhaseTimes::integrate] += rest_s;

@@ -33,15 +33,20 @@ inline std::size_t block_count(std::size_t n, std::size_t block = reduction_bloc
   return (n + block - 1) / block;
 }
 
+// Threads a loop over `n` items should use when `available` threads are
+// at hand: fewer when n is too small to share.
+inline int team_size_of(int available, std::size_t n, std::size_t min_items_per_thread) {
+  if (available <= 1) return 1;
+  const std::size_t useful = n / (min_items_per_thread > 0 ? min_items_per_thread : 1);
+  return useful >= std::size_t(available) ? available : (useful >= 2 ? int(useful) : 1);
+}
+
 // Threads a loop over `n` items should use (1 outside OpenMP, inside an
 // enclosing parallel region, or when n is too small to share).
 inline int team_size(std::size_t n, std::size_t min_items_per_thread) {
 #ifdef _OPENMP
   if (omp_in_parallel()) return 1;
-  const int t = omp_get_max_threads();
-  if (t <= 1) return 1;
-  const std::size_t useful = n / (min_items_per_thread > 0 ? min_items_per_thread : 1);
-  return useful >= std::size_t(t) ? t : (useful >= 2 ? int(useful) : 1);
+  return team_size_of(omp_get_max_threads(), n, min_items_per_thread);
 #else
   (void)n;
   (void)min_items_per_thread;

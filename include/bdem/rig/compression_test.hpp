@@ -95,11 +95,14 @@ inline void protocol_steps(ConcreteCompressionTest& t, ProtocolRun& run, std::ui
                            const std::atomic<bool>* stop = nullptr) {
   auto& sim = *t.sim;
   auto& rig = *t.rig;
-  while (!rig.finished() && !(stop && *stop)) {
-    sim.step();
+  auto go_on = [&] { return !rig.finished() && !(stop && *stop); };
+  if (!go_on()) return;
+  // (one OpenMP region for the steps of a team: Simulation::run_while)
+  sim.run_while([&] {
     if (sim.step_count() % output_every == 0 || rig.segment_changed()) protocol_record(t, run, on_record);
-    if (on_step && !on_step()) break;
-  }
+    if (on_step && !on_step()) return false;
+    return go_on();
+  });
 }
 
 // Runs the protocol to its end (or until *stop), sampling a curve row every
