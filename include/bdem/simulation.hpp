@@ -262,9 +262,13 @@ public:
   }
   const std::vector<std::size_t>& owned_split() const { return owned_split_; }
   // How often (in owned steps) the team measures its threads and moves the
-  // split, and by how much the slowest may exceed the mean before it does.
-  static constexpr std::uint32_t owned_rebalance_interval = 64;
-  static constexpr double owned_rebalance_threshold = 0.04;
+  // split, and by how much the slowest may exceed the mean before it does,
+  // in bond blocks of its own time: moving one block off the slowest
+  // thread changes its excess by about one block, so a move helps when the
+  // excess is over half a block (a fixed 4 % left 3.4 % imbalances in
+  // place, docs/PERFORMANCE.md 2.16).
+  static constexpr std::uint32_t owned_rebalance_interval = 128;
+  static constexpr double owned_rebalance_threshold = 0.75;
 
   // Lanes of the bond kernel in use (settings.vector_width resolved).
   unsigned vector_width() const { return batch_kernels_.width; }
@@ -1428,8 +1432,9 @@ private:
   // After an owned step: every owned_rebalance_interval such steps, the
   // split moves so that each thread's share of the rows (its bonds and
   // ghosts) matches its measured speed, when the slowest thread took
-  // owned_rebalance_threshold longer than the mean. Ghost counts change
-  // with the split; the next rounds correct what this one misjudged.
+  // longer than the mean by owned_rebalance_threshold of a block's time.
+  // Ghost counts change with the split; the next rounds correct what this
+  // one misjudged.
   void rebalance_owned_split(std::size_t threads) {
     if (!settings_.team_rebalance || ++owned_busy_steps_ < owned_rebalance_interval) return;
     owned_busy_steps_ = 0;
@@ -1437,14 +1442,9 @@ private:
     std::vector<double> busy(owned_busy_.begin(), owned_busy_.begin() + std::ptrdiff_t(T));
     std::fill(owned_busy_.begin(), owned_busy_.end(), 0.0);
     if (!owned_split_fits(T, bond_blocks) || team_routes_.size() != T) return;
-    double mean = 0, slowest = 0;
-    for (double b : busy) {
-      mean += b / double(T);
-      slowest = std::max(slowest, b);
-    }
-    if (!(mean > 0) || slowest < (1 + owned_rebalance_threshold) * mean) return;
     std::vector<double> rows(T), ghosts(T), speed(T);
-    double total = 0, speeds = 0;
+    double total = 0, speeds = 0, mean = 0;
+    std::size_t slowest = 0;
     for (std::size_t t = 0; t < T; ++t) {
       const TeamRoutes& r = team_routes_[t];
       ghosts[t] = double(r.before.size() + r.after.size());
@@ -1452,7 +1452,11 @@ private:
       speed[t] = rows[t] / std::max(busy[t], 1e-12);
       total += rows[t];
       speeds += speed[t];
+      mean += busy[t] / double(T);
+      if (busy[t] > busy[slowest]) slowest = t;
     }
+    const double block_time = double(reduction_block) / speed[slowest];
+    if (!(mean > 0) || busy[slowest] - mean < owned_rebalance_threshold * block_time) return;
     std::vector<std::size_t> split(T + 1, 0);
     double owned_rows = 0;
     for (std::size_t t = 0; t + 1 < T; ++t) {
