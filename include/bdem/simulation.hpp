@@ -1503,6 +1503,12 @@ private:
     // particles in place would take their lines from it for the rest of the
     // step. Each thread's halo rows start on a line of their own.
     std::vector<Index> push_from, push_to;
+    // The threads whose halo rows t reads, and the first of t's blocks
+    // that reads one (none: no_block): t waits for their copies only there
+    // (TeamStep::stamp), not for the whole team at the start of the pass.
+    static constexpr std::size_t no_block = std::numeric_limits<std::size_t>::max();
+    std::vector<std::size_t> halo_owners;
+    std::size_t halo_block = no_block;
   };
   // Where each thread's halo rows start (the last entry: the rows in all),
   // and the j of every bond with a j of another thread renamed to the
@@ -1595,11 +1601,17 @@ private:
       auto remote = [&](Index p) { return owner_of(p) != t; };
       reads.clear();
       for (std::size_t b = r.bonds[0]; b < r.bonds[1]; ++b)
-        if (remote(bonds_.j[b])) reads.push_back(bonds_.j[b]);
+        if (remote(bonds_.j[b])) {
+          reads.push_back(bonds_.j[b]);
+          r.halo_block = std::min(r.halo_block, (b - r.bonds[0]) / reduction_block);
+        }
       for (const Bonds* g : {&r.ghosts_before, &r.ghosts_after})
         for (std::size_t k = 0; k < g->size(); ++k)
           for (Index p : {g->i[k], g->j[k]})
             if (remote(p)) reads.push_back(p);
+      for (Index p : reads) r.halo_owners.push_back(owner_of(p));
+      std::sort(r.halo_owners.begin(), r.halo_owners.end());
+      r.halo_owners.erase(std::unique(r.halo_owners.begin(), r.halo_owners.end()), r.halo_owners.end());
       std::sort(reads.begin(), reads.end());
       reads.erase(std::unique(reads.begin(), reads.end()), reads.end());
       halo_rows_[t] = row;
@@ -1659,16 +1671,17 @@ private:
   };
 
   // One step's forces, boundaries and (with a block-wise integrator) the
-  // integration in one parallel region: bonds and the contacts of the
-  // step's active list run side by side, then (only in a step that broke
-  // bonds) one thread records the breakages and evaluates the contacts
-  // they free, then every particle gathers its forces, one thread runs the
-  // boundaries, and the team integrates. Two waits (SpinBarrier) in a step
-  // without breakage, besides the region's own fork and join; one when
-  // every boundary runs in parts and then only sums them
-  // (Boundary::sums_only): the team then integrates at once, and the sums
-  // run after the join. The owned pass waits once more, first, for the
-  // halo rows (route_halo).
+  // integration in one parallel region (team_thread): bonds and the
+  // contacts of the step's active list run side by side, then (only in a
+  // step that broke bonds) one thread records the breakages and evaluates
+  // the contacts they free, then every particle gathers its forces, one
+  // thread runs the boundaries, and the team integrates. Two waits
+  // (SpinBarrier) in a step without breakage, besides the region's own
+  // fork and join (or run_while's two waits); one when every boundary runs
+  // in parts and then only sums them (Boundary::sums_only): the team then
+  // integrates at once, and the sums run after the join. In the owned pass
+  // a thread also waits, before its first read of a halo row, for the
+  // threads that copy its halo rows (route_halo).
   // The scheme of a team step. automatic: both run (bit-identical results)
   // in alternating rounds over the first team steps, and the one with the
   // shorter median round is kept: which is faster depends on the sample
@@ -1708,6 +1721,7 @@ private:
     IntegratorSettings<S> integ{};
     std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{}, t_gathered{};
     int broke = 0;  // (set inside the region only, atomically)
+    std::uint64_t stamp = 0;  // (of the owned pass: its halo copies are ready once halo_ready_[t] has it)
   };
 
   IntegratorSettings<S> integrator_settings() const {
@@ -1844,7 +1858,9 @@ private:
     if (threads > 1) share_blocks(threads, f.particle_blocks, f.contact_blocks, f.owned_pass);
     if (f.owned_pass) {
       if (owned_busy_.size() < std::size_t(threads)) owned_busy_.resize(std::size_t(threads), 0.0);
+      if (halo_ready_.size() < std::size_t(threads)) halo_ready_.resize(std::size_t(threads));
       route_bonds(std::size_t(threads));
+      f.stamp = ++halo_stamp_;
     }
     if (integrator_tails_.size() < std::size_t(threads)) integrator_tails_.resize(std::size_t(threads));
     for (auto& tail : integrator_tails_) tail.clear();
@@ -1867,8 +1883,11 @@ private:
     contact_block<false>(active_.data(), k * reduction_block,
                          std::min(active_.size(), (k + 1) * reduction_block));
   }
-  // The owned pass of thread t (see TeamRoutes).
-  void owned_bonds_and_contacts(std::size_t t, std::vector<Breakage>& broken, std::size_t nb) {
+  // The owned pass of thread t (see TeamRoutes); await_halo() before the
+  // first read of a halo row.
+  template <class AwaitHalo>
+  void owned_bonds_and_contacts(std::size_t t, std::vector<Breakage>& broken, std::size_t nb,
+                                AwaitHalo&& await_halo) {
     TeamRoutes& r = team_routes_[t];
     const TeamShare& mine = team_share_[t];
     const Ownership own{Index(r.particles[0]), Index(r.particles[1])};
@@ -1878,15 +1897,18 @@ private:
     }
     S unused[2];
     std::vector<Breakage> none;  // (a ghost records nothing)
+    if (!r.ghosts_before.empty()) await_halo();
     bond_block<BondPass::ghost>(0, r.ghosts_before.size(), unused, none, nullptr, own, &r.ghosts_before);
     for (std::size_t k = mine.contact_blocks[0]; k < mine.contact_blocks[1]; ++k) team_contacts(k);
     for (std::size_t k = mine.bond_blocks[0]; k < mine.bond_blocks[1]; ++k) {
+      if (k - mine.bond_blocks[0] == r.halo_block) await_halo();
       const std::size_t b0 = k * reduction_block, b1 = std::min(nb, (k + 1) * reduction_block);
       if (r.whole_block[k - mine.bond_blocks[0]])
         bond_block<BondPass::direct>(b0, b1, &bond_partial_[2 * k], broken);
       else
         bond_block<BondPass::owned>(b0, b1, &bond_partial_[2 * k], broken, nullptr, own);
     }
+    if (!r.ghosts_after.empty()) await_halo();
     bond_block<BondPass::ghost>(0, r.ghosts_after.size(), unused, none, nullptr, own, &r.ghosts_after);
   }
   // One thread, once every thread is past the bonds and contacts.
@@ -1967,10 +1989,16 @@ private:
     if (f.owned_pass) {
       auto busy_from = std::chrono::steady_clock::now();
       push_halo(t);
-      const auto pushed = std::chrono::steady_clock::now();
-      team_barrier_.wait(threads);
-      busy_from += std::chrono::steady_clock::now() - pushed;  // (not the wait)
-      owned_bonds_and_contacts(t, broken, f.nb);
+      halo_ready_[t].set(f.stamp);
+      bool awaited = false;
+      auto await_halo = [&] {
+        if (awaited) return;
+        awaited = true;
+        const auto from = std::chrono::steady_clock::now();
+        for (std::size_t o : team_routes_[t].halo_owners) halo_ready_[o].wait_for(f.stamp, threads);
+        busy_from += std::chrono::steady_clock::now() - from;  // (not the wait)
+      };
+      owned_bonds_and_contacts(t, broken, f.nb, await_halo);
       owned_busy_[t] += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_from).count();
       if (!broken.empty()) {
 #pragma omp atomic write
@@ -2090,6 +2118,8 @@ private:
   bool bond_incidence_valid_ = false, contact_lists_valid_ = false, contact_incidence_valid_ = false;
   bool team_routes_valid_ = false;
   SpinBarrier team_barrier_;  // (the team step's waits)
+  std::vector<SpinFlag> halo_ready_;  // (thread t's halo copies of the owned step with that stamp are in place)
+  std::uint64_t halo_stamp_ = 0;
   std::vector<std::size_t> owned_split_;  // bond-block boundaries of the owned pass
   std::vector<double> owned_busy_;        // seconds per thread in the owned pass since the last rebalance
   std::uint32_t owned_busy_steps_ = 0;

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <thread>
 
 #ifdef _OPENMP
@@ -54,13 +55,40 @@ inline int team_size(std::size_t n, std::size_t min_items_per_thread) {
 #endif
 }
 
+namespace detail {
+inline unsigned available_cores() {
+#ifdef _OPENMP
+  static const unsigned cores = unsigned(omp_get_num_procs());
+#else
+  static const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+#endif
+  return cores;
+}
+}  // namespace detail
+
+// Waits, in a team of `threads`, until ready() holds: spins a while (a few
+// pauses only when the team has more threads than the process has cores:
+// the thread it waits for may need its core), then yields.
+template <class Ready>
+void spin_until(unsigned threads, Ready&& ready) {
+  const unsigned spin_limit = threads <= detail::available_cores() ? 4096u : 16u;
+  for (unsigned spins = 0; !ready(); ++spins) {
+    if (spins < spin_limit) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
+}
+
 // A barrier for the threads of one parallel region. GOMP's barrier makes
 // a futex wake system call in the last thread to arrive, every time: 1.9 us
 // on this VM against 0.5 us here, two or three times in each team step
-// (docs/PERFORMANCE.md, section 2.15). A waiting thread spins a while (a
-// few pauses only when the team has more threads than the process has
-// cores: the thread it waits for may need its core), then yields.
-// Everything a thread wrote before wait() is visible to every thread after.
+// (docs/PERFORMANCE.md, section 2.15). A waiting thread spins, then yields
+// (spin_until). Everything a thread wrote before wait() is visible to
+// every thread after.
 class SpinBarrier {
 public:
   // (a copy is a fresh barrier: its state means something inside a region only)
@@ -69,35 +97,35 @@ public:
   SpinBarrier& operator=(const SpinBarrier&) { return *this; }
 
   void wait(unsigned threads) {
-    const unsigned spin_limit = threads <= available_cores() ? 4096u : 16u;
     const unsigned generation = generation_.load(std::memory_order_relaxed);
     if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == threads) {
       arrived_.store(0, std::memory_order_relaxed);
       generation_.store(generation + 1, std::memory_order_release);
       return;
     }
-    for (unsigned spins = 0; generation_.load(std::memory_order_acquire) == generation; ++spins) {
-      if (spins < spin_limit) {
-#if defined(__x86_64__) || defined(__i386__)
-        __builtin_ia32_pause();
-#endif
-      } else {
-        std::this_thread::yield();
-      }
-    }
+    spin_until(threads, [&] { return generation_.load(std::memory_order_acquire) != generation; });
   }
 
 private:
-  static unsigned available_cores() {
-#ifdef _OPENMP
-    static const unsigned cores = unsigned(omp_get_num_procs());
-#else
-    static const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-#endif
-    return cores;
-  }
   alignas(64) std::atomic<unsigned> arrived_{0};
   alignas(64) std::atomic<unsigned> generation_{0};
+};
+
+// A stamp one thread of a team sets and others wait for (each on a cache
+// line of its own): what the setter wrote before set() is visible to a
+// thread once its wait_for() returns.
+class SpinFlag {
+public:
+  SpinFlag() = default;
+  SpinFlag(const SpinFlag&) {}
+  SpinFlag& operator=(const SpinFlag&) { return *this; }
+  void set(std::uint64_t stamp) { stamp_.store(stamp, std::memory_order_release); }
+  void wait_for(std::uint64_t stamp, unsigned threads) const {
+    spin_until(threads, [&] { return stamp_.load(std::memory_order_acquire) == stamp; });
+  }
+
+private:
+  alignas(64) std::atomic<std::uint64_t> stamp_{0};
 };
 
 // Calls f(block_index, begin, end) for every block of [0, n), on `threads`
