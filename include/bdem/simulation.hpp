@@ -1362,6 +1362,7 @@ private:
     // or in the owned pass those whose forces it adds (their lines are in
     // its cache, and it reads their positions in the next step's pass).
     std::array<std::size_t, 2> owned_particles{};
+    bool operator==(const TeamShare&) const = default;
   };
   bool owned_split_fits(std::size_t threads, std::size_t bond_blocks) const {
     const auto& q = owned_split_;
@@ -1370,10 +1371,17 @@ private:
       if (q[t + 1] <= q[t]) return false;
     return true;
   }
+  // Each thread's share of the step (team_share_, rewritten only when it
+  // changes: the other threads read it every step).
   void share_blocks(int threads, std::size_t particle_blocks, std::size_t contact_blocks,
                     bool owned_pass) {
+    compute_shares(threads, particle_blocks, contact_blocks, owned_pass);
+    if (share_scratch_ != team_share_) team_share_ = share_scratch_;
+  }
+  void compute_shares(int threads, std::size_t particle_blocks, std::size_t contact_blocks,
+                      bool owned_pass) {
     const std::size_t T = std::size_t(threads);
-    team_share_.assign(T, TeamShare{});
+    share_scratch_.assign(T, TeamShare{});
     // First block of an interaction list whose first item's particle i is
     // at or past `first_particle`; when the list is not sorted by i (no
     // reordering) and that would leave the threads unequal shares, the even
@@ -1391,7 +1399,7 @@ private:
     auto contact_at = [this](std::size_t a) { return std::size_t(active_[a]); };
     std::size_t b = 0, c = 0;
     for (std::size_t t = 0; t < T; ++t) {
-      TeamShare& share = team_share_[t];
+      TeamShare& share = share_scratch_[t];
       share.particle_blocks = {t * particle_blocks / T, (t + 1) * particle_blocks / T};
       share.bond_blocks[0] = b;
       share.contact_blocks[0] = c;
@@ -1411,7 +1419,7 @@ private:
     if (!owned_pass) return;
     if (!owned_split_fits(T, bond_blocks)) {
       owned_split_.assign(T + 1, 0);
-      for (std::size_t t = 0; t < T; ++t) owned_split_[t + 1] = team_share_[t].bond_blocks[1];
+      for (std::size_t t = 0; t < T; ++t) owned_split_[t + 1] = share_scratch_[t].bond_blocks[1];
       if (!owned_split_fits(T, bond_blocks)) {  // (fewer bond blocks than threads)
         owned_split_.clear();
         return;
@@ -1419,7 +1427,7 @@ private:
     }
     // The moved split: t owns the particles from the i of its first bond.
     for (std::size_t t = 0; t < T; ++t) {
-      TeamShare& share = team_share_[t];
+      TeamShare& share = share_scratch_[t];
       share.bond_blocks = {owned_split_[t], owned_split_[t + 1]};
       auto first_i = [&](std::size_t block) {
         return block >= bond_blocks ? particles_.size() : std::size_t(bonds_.i[block * reduction_block]);
@@ -1439,8 +1447,9 @@ private:
     if (!settings_.team_rebalance || ++owned_busy_steps_ < owned_rebalance_interval) return;
     owned_busy_steps_ = 0;
     const std::size_t T = threads, bond_blocks = block_count(bonds_.size());
-    std::vector<double> busy(owned_busy_.begin(), owned_busy_.begin() + std::ptrdiff_t(T));
-    std::fill(owned_busy_.begin(), owned_busy_.end(), 0.0);
+    std::vector<double> busy(T);
+    for (std::size_t t = 0; t < T; ++t) busy[t] = owned_busy_[t].seconds;
+    for (auto& b : owned_busy_) b.seconds = 0;
     if (!owned_split_fits(T, bond_blocks) || team_routes_.size() != T) return;
     std::vector<double> rows(T), ghosts(T), speed(T);
     double total = 0, speeds = 0, mean = 0;
@@ -1850,20 +1859,20 @@ private:
     contact_torque_j_.resize(contacts_.size());
     contact_energy_.resize(2 * contacts_.size());
     if (team_broken_.size() < std::size_t(threads)) team_broken_.resize(std::size_t(threads));
-    for (auto& list : team_broken_) list.clear();
+    for (auto& list : team_broken_)
+      if (!list.empty()) list.clear();  // (not a write to a line another thread reads, when empty)
     f.particle_blocks = block_count(n);
     f.contact_blocks = block_count(active_.size());
     integrator_partial_.resize(4 * f.particle_blocks);
     breakages_.clear();
     if (threads > 1) share_blocks(threads, f.particle_blocks, f.contact_blocks, f.owned_pass);
     if (f.owned_pass) {
-      if (owned_busy_.size() < std::size_t(threads)) owned_busy_.resize(std::size_t(threads), 0.0);
+      if (owned_busy_.size() < std::size_t(threads)) owned_busy_.resize(std::size_t(threads));
       if (halo_ready_.size() < std::size_t(threads)) halo_ready_.resize(std::size_t(threads));
       route_bonds(std::size_t(threads));
       f.stamp = ++halo_stamp_;
     }
     if (integrator_tails_.size() < std::size_t(threads)) integrator_tails_.resize(std::size_t(threads));
-    for (auto& tail : integrator_tails_) tail.clear();
     if (threads > 1) {
       for (auto& boundary : boundaries_)
         if (boundary.apply_part) boundary.prepare_parts(*this, std::size_t(threads));
@@ -1946,8 +1955,9 @@ private:
   // order after the team (append_integrator_tail): the one-thread sums.
   void integrate_run(const TeamStep& f, std::size_t t, std::size_t p0, std::size_t p1) {
     if constexpr (integrator_has_blocks) {
-      auto& tail = integrator_tails_[t];
+      auto& tail = integrator_tails_[t];  // (t's own: resized by t only)
       std::size_t q = p0;
+      if (q >= p1 || q % reduction_block == 0) tail.clear();
       if (q < p1 && q % reduction_block != 0) {
         const std::size_t e = std::min(p1, (q / reduction_block + 1) * reduction_block);
         tail.resize(4 * (e - q));
@@ -1999,7 +2009,7 @@ private:
         busy_from += std::chrono::steady_clock::now() - from;  // (not the wait)
       };
       owned_bonds_and_contacts(t, broken, f.nb, await_halo);
-      owned_busy_[t] += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_from).count();
+      owned_busy_[t].seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_from).count();
       if (!broken.empty()) {
 #pragma omp atomic write
         f.broke = 1;
@@ -2099,7 +2109,7 @@ private:
   std::vector<std::uint8_t> remove_;
   std::vector<Breakage> breakages_;
   std::vector<std::vector<Breakage>> team_broken_;
-  std::vector<TeamShare> team_share_;
+  std::vector<TeamShare> team_share_, share_scratch_;
   std::vector<TeamRoutes> team_routes_;
   ForceScheme team_choice_ = ForceScheme::automatic;  // automatic: not chosen yet
   std::uint32_t scheme_trial_step_ = 0;
@@ -2121,7 +2131,12 @@ private:
   std::vector<SpinFlag> halo_ready_;  // (thread t's halo copies of the owned step with that stamp are in place)
   std::uint64_t halo_stamp_ = 0;
   std::vector<std::size_t> owned_split_;  // bond-block boundaries of the owned pass
-  std::vector<double> owned_busy_;        // seconds per thread in the owned pass since the last rebalance
+  // Seconds per thread in the owned pass since the last rebalance (a line
+  // each: every thread adds to its own every step).
+  struct alignas(64) BusyTime {
+    double seconds = 0;
+  };
+  std::vector<BusyTime> owned_busy_;
   std::uint32_t owned_busy_steps_ = 0;
   std::uint64_t ghosts_current_at_ = std::numeric_limits<std::uint64_t>::max();  // (TeamRoutes)
   std::vector<Boundary> boundaries_;
