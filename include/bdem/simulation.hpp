@@ -1518,12 +1518,25 @@ private:
     static constexpr std::size_t no_block = std::numeric_limits<std::size_t>::max();
     std::vector<std::size_t> halo_owners;
     std::size_t halo_block = no_block;
+    // Empty, in the memory it holds (a rebuild then faults in no fresh
+    // pages: 0.5 ms for a few hundred kB on this VM, docs/PERFORMANCE.md 2.16).
+    void reset() {
+      particles[0] = particles[1] = bonds[0] = bonds[1] = 0;
+      before.clear();
+      after.clear();
+      whole_block.clear();
+      push_from.clear();
+      push_to.clear();
+      halo_owners.clear();
+      halo_block = no_block;
+    }
   };
   // Where each thread's halo rows start (the last entry: the rows in all),
   // and the j of every bond with a j of another thread renamed to the
   // halo row that holds its copy for the bond's thread.
   std::vector<std::size_t> halo_rows_;
   std::vector<Index> team_j_;
+  std::vector<Index> halo_reads_, halo_row_of_;  // (route_halo's scratch)
   // The terms of thread t's first particles (integrate_run) added to the
   // sums of the block they belong to, after those of the threads before t.
   void append_integrator_tail(std::size_t t) {
@@ -1556,7 +1569,8 @@ private:
         }
       return;
     }
-    team_routes_.assign(threads, TeamRoutes{});
+    team_routes_.resize(threads);
+    for (TeamRoutes& r : team_routes_) r.reset();
     for (std::size_t t = 0; t < threads; ++t) {
       TeamRoutes& r = team_routes_[t];
       const TeamShare& share = team_share_[t];
@@ -1586,8 +1600,8 @@ private:
         if (oi != t || oj != t) r.whole_block[k] = 0;
       }
     for (TeamRoutes& r : team_routes_) {
-      r.ghosts_before = bonds_.rows(r.before);
-      r.ghosts_after = bonds_.rows(r.after);
+      bonds_.rows_into(r.before, r.ghosts_before);
+      bonds_.rows_into(r.after, r.ghosts_after);
     }
     route_halo(threads, owner_of);
     team_routes_valid_ = true;
@@ -1603,7 +1617,9 @@ private:
     auto pad = [](std::size_t r) { return (r + line_rows - 1) / line_rows * line_rows + line_rows; };
     halo_rows_.assign(threads + 1, 0);
     team_j_.assign(bonds_.j.begin(), bonds_.j.end());
-    std::vector<Index> reads, row_of(n);
+    std::vector<Index>& reads = halo_reads_;
+    std::vector<Index>& row_of = halo_row_of_;
+    row_of.resize(n);
     std::size_t row = pad(n);
     for (std::size_t t = 0; t < threads; ++t) {
       TeamRoutes& r = team_routes_[t];
@@ -1641,8 +1657,10 @@ private:
     }
     halo_rows_[threads] = row;
     // (capacity now, so that growing the columns in a step moves no data
-    // and keeps the pointers a boundary may hold from prepare_parts)
-    for (auto* c : halo_columns()) c->reserve(row);
+    // and keeps the pointers a boundary may hold from prepare_parts; with
+    // room for a halo twice this one's, as a moved split changes it)
+    for (auto* c : halo_columns())
+      if (c->capacity() < row) c->reserve(row + (row - n));
   }
   // The particle columns the pass reads, which hold the halo rows (during
   // the team's region only: outside a step every column has size() rows).

@@ -130,6 +130,12 @@ public:
   // A store of the given rows (in that order): geometry, history, outputs.
   BondStore rows(const std::vector<Index>& r) const {
     BondStore out;
+    rows_into(r, out);
+    return out;
+  }
+  // The same into `out`, in the memory it holds (fresh pages are slow to
+  // fault in on some machines: docs/PERFORMANCE.md, section 2.16).
+  void rows_into(const std::vector<Index>& r, BondStore& out) const {
     auto take = [&](auto& to, const auto& from) {
       to.resize(r.size());
       for (std::size_t k = 0; k < r.size(); ++k) to[k] = from[r[k]];
@@ -138,8 +144,8 @@ public:
     take(out.length0, length0); take(out.area, area); take(out.branch_i, branch_i);
     take(out.shear_displacement, shear_displacement); take(out.state, state);
     take(out.normal_force, normal_force); take(out.damage, damage);
+    out.broken.clear();
     out.created_ = created_;
-    return out;
   }
   // Row k takes the history (shear displacement, law state) of from's row r[k].
   void copy_history(const BondStore& from, const std::vector<Index>& r) {
