@@ -186,6 +186,34 @@ void thread_count_independence() {
   const Outcome slow_chosen = crush(2, ForceScheme::automatic, trial, 0, 3);
   CHECK(slow_direct.broken.empty());
   CHECK(same(slow_direct, slow_chosen));
+  // The trial runs again every scheme_retrial_interval team steps (the
+  // first one can be misled); results stay those of one thread.
+  const std::uint64_t trial_steps = Sim::scheme_trial_round * Sim::scheme_trial_rounds;
+  const std::uint64_t long_run = trial_steps + Sim::scheme_retrial_interval + trial_steps + 8;
+  std::vector<std::uint64_t> trial_starts, choices;
+  const Outcome retried = crush(2, ForceScheme::automatic, long_run, 0, 3, 0, true, false, [&](Sim& s) {
+    ForceScheme last = ForceScheme::automatic;
+    s.run_while([&] {
+      const ForceScheme now = s.team_scheme_chosen();
+      if (now != last) (now == ForceScheme::automatic ? trial_starts : choices).push_back(s.step_count());
+      last = now;
+      return s.step_count() < long_run;
+    });
+  });
+  const Outcome retried_direct = crush(1, ForceScheme::direct, long_run, 0, 3);
+  std::printf("scheme trials: chosen after steps");
+  for (auto c : choices) std::printf(" %llu", (unsigned long long)c);
+  std::printf(", trial again after step");
+  for (auto c : trial_starts) std::printf(" %llu", (unsigned long long)c);
+  std::printf("\n");
+  CHECK(choices.size() == 2 && trial_starts.size() == 1);
+  // (the step after the trial's last runs the choice; the chosen scheme
+  // then runs scheme_retrial_interval steps)
+  CHECK(choices.size() == 2 && choices[0] == trial_steps + 1);
+  CHECK(trial_starts.size() == 1 && !choices.empty() &&
+        trial_starts[0] == choices[0] + Sim::scheme_retrial_interval);
+  CHECK(choices.size() == 2 && choices[1] == trial_starts[0] + trial_steps);
+  CHECK(same(retried_direct, retried));
 }
 
 // run_while keeps a team in one OpenMP region from step to step

@@ -245,7 +245,8 @@ public:
   };
 
   // The team scheme settings.force_scheme = automatic chose (gather or
-  // owned; automatic until the trial of the first team steps has ended).
+  // owned; automatic while a trial runs: over the first team steps, and
+  // again every scheme_retrial_interval team steps, see team_scheme).
   ForceScheme team_scheme_chosen() const { return team_choice_; }
 
   // The bond-block boundaries of the owned pass (threads + 1 entries,
@@ -269,6 +270,10 @@ public:
   // place, docs/PERFORMANCE.md 2.16).
   static constexpr std::uint32_t owned_rebalance_interval = 128;
   static constexpr double owned_rebalance_threshold = 0.75;
+  // The automatic scheme's trial (team_scheme): rounds of steps, and the
+  // team steps from one trial's end to the next trial.
+  static constexpr std::uint32_t scheme_trial_round = 16, scheme_trial_rounds = 6;
+  static constexpr std::uint32_t scheme_retrial_interval = 16384;
 
   // Lanes of the bond kernel in use (settings.vector_width resolved).
   unsigned vector_width() const { return batch_kernels_.width; }
@@ -1710,14 +1715,25 @@ private:
   // a thread also waits, before its first read of a halo row, for the
   // threads that copy its halo rows (route_halo).
   // The scheme of a team step. automatic: both run (bit-identical results)
-  // in alternating rounds over the first team steps, and the one with the
-  // shorter median round is kept: which is faster depends on the sample
-  // and the machine (docs/PERFORMANCE.md, section 2).
-  static constexpr std::uint32_t scheme_trial_round = 16, scheme_trial_rounds = 6;
+  // in alternating rounds, and the one with the shorter median round is
+  // kept: which is faster depends on the sample and the machine
+  // (docs/PERFORMANCE.md, section 2). A round's first step is not timed
+  // (it renews what the other scheme left: the ghost copies, the cache).
+  // The trial runs over the first team steps and again every
+  // scheme_retrial_interval team steps: the first one sees the owned pass
+  // before its split is balanced, and a noisy machine can mislead one
+  // trial (the owned pass is 20-40 % faster on the default sample, yet a
+  // first trial has kept the gather).
   ForceScheme team_scheme(int threads) {
     if (settings_.force_scheme != ForceScheme::automatic || threads <= 1)
       return settings_.force_scheme == ForceScheme::owned ? ForceScheme::owned : ForceScheme::gather;
-    if (team_choice_ != ForceScheme::automatic) return team_choice_;
+    if (team_choice_ != ForceScheme::automatic) {
+      if (++steps_since_choice_ < scheme_retrial_interval) return team_choice_;
+      team_choice_ = ForceScheme::automatic;
+      steps_since_choice_ = 0;
+      scheme_trial_step_ = 0;
+      for (auto& seconds : scheme_trial_seconds_) seconds.clear();
+    }
     const auto now = std::chrono::steady_clock::now();
     const std::uint32_t k = scheme_trial_step_++;
     if (k > 0 && k % scheme_trial_round == 0) {
@@ -1735,7 +1751,7 @@ private:
         return team_choice_;
       }
     }
-    if (k % scheme_trial_round == 0) scheme_round_start_ = now;
+    if (k % scheme_trial_round == 1) scheme_round_start_ = now;
     return (k / scheme_trial_round) % 2 ? ForceScheme::owned : ForceScheme::gather;
   }
 
@@ -2130,7 +2146,7 @@ private:
   std::vector<TeamShare> team_share_, share_scratch_;
   std::vector<TeamRoutes> team_routes_;
   ForceScheme team_choice_ = ForceScheme::automatic;  // automatic: not chosen yet
-  std::uint32_t scheme_trial_step_ = 0;
+  std::uint32_t scheme_trial_step_ = 0, steps_since_choice_ = 0;
   std::vector<double> scheme_trial_seconds_[2];
   std::chrono::steady_clock::time_point scheme_round_start_{};
   std::vector<S> bond_partial_, contact_energy_, integrator_partial_, strain_normal_;
