@@ -1823,11 +1823,11 @@ private:
   // when the next step must run outside a region.
   template <class More>
   bool team_region(int threads, More& more) {
+#ifdef _OPENMP
     bool stopped = false, go = false, started = false;
     std::exception_ptr error;
     TeamStep team;
     Clock clock(nullptr);
-#ifdef _OPENMP
 #pragma omp parallel num_threads(threads)
     {
       const std::size_t t = std::size_t(omp_get_thread_num());
@@ -1867,9 +1867,12 @@ private:
         team_barrier_.wait(unsigned(threads));
       }
     }
-#endif
     if (error) std::rethrow_exception(error);
     return !stopped;
+#else
+    (void)threads, (void)more;  // (max_team() is 1 without OpenMP: never called)
+    return true;
+#endif
   }
 
   TeamStep team_start(int threads) {
