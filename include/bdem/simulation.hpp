@@ -402,7 +402,7 @@ public:
     if (!candidates_valid_ || needs_rebuild()) rebuild_candidates();
     if (dt_ <= S(0)) choose_time_step();
     clock.lap(PhaseTimes::neighbours);
-    const int threads = step_threads(team_size(bonds_.size() + contacts_.size(), parallel_min_interactions));
+    const int threads = step_threads(max_team());
     StepReport<S> report;
     if (threads > 1 || settings_.force_scheme == ForceScheme::gather) {
       TeamStep team = team_start(threads);
@@ -1770,9 +1770,11 @@ private:
   IntegratorSettings<S> integrator_settings() const {
     return {settings_.local_damping, settings_.gravity, batch_kernels_.width};
   }
-  // The threads of a step for a team of `available` (1: the direct path).
+  // The threads of a step when `available` are at hand (1: the direct
+  // path, or too few interactions to share).
   int step_threads(int available) const {
-    return settings_.force_scheme == ForceScheme::direct ? 1 : available;
+    if (settings_.force_scheme == ForceScheme::direct) return 1;
+    return team_size_of(available, bonds_.size() + contacts_.size(), parallel_min_interactions);
   }
   // The threads an OpenMP region would get here (1 inside a region).
   static int max_team() {
@@ -1786,8 +1788,7 @@ private:
   // `max_threads` (neighbours valid, time step chosen), else 1.
   int region_team(int max_threads) {
     if (max_threads <= 1 || !candidates_valid_ || dt_ <= S(0) || needs_rebuild()) return 1;
-    return step_threads(
-        team_size_of(max_threads, bonds_.size() + contacts_.size(), parallel_min_interactions));
+    return step_threads(max_threads);
   }
 
   // After a step: the books, the clock of the step, adaptive time step, observers.
