@@ -24,6 +24,7 @@
 #include <bdem/rig/crack_history.hpp>
 #include <bdem/rig/cycles.hpp>
 #include <bdem/rig/curve.hpp>
+#include <bdem/rig/tension.hpp>
 
 #include <atomic>
 #include <charconv>
@@ -93,7 +94,14 @@ inline BondParams read_bond(ConfigSection s, BondParams p) {
   p.shear_softening = s.number("shear_softening", p.shear_softening, positive());
   p.mu_r = s.number("mu_r", p.mu_r, non_negative());
   p.w_c = s.number("w_c", p.w_c, closed(0, 1));
-  p.beta_p = s.number("beta_p", p.beta_p);
+  p.compression_elastic_limit =
+      s.number("compression_elastic_limit", p.compression_elastic_limit, Range{0, 1, false, true});
+  p.compression_plastic_fraction =
+      s.number("compression_plastic_fraction", p.compression_plastic_fraction, closed(0, 1));
+  p.tension_residual_opening =
+      s.number("tension_residual_opening", p.tension_residual_opening, half_open(0, 1));
+  p.residual_compaction = s.number("residual_compaction", p.residual_compaction, non_negative());
+  p.crack_faces = s.boolean("crack_faces", p.crack_faces);
   p.break_tolerance = s.number("break_tolerance", p.break_tolerance);
   const std::string shape =
       s.choice("softening", bdem::to_string(p.softening), {"linear", "exponential"});
@@ -152,6 +160,7 @@ inline void read_config(const std::string& path, RunConfig& c) {
     c.run.time_step_target = s.number("time_step_target", c.run.time_step_target, Range{0, 1, true, false});
     c.run.adaptive_time_step = s.boolean("adaptive_time_step", c.run.adaptive_time_step);
     c.run.output_every = std::uint64_t(s.integer("output_every", long(c.run.output_every), 1, LONG_MAX));
+    c.run.glue_depth = s.number("glue_depth", c.run.glue_depth, non_negative());
     c.vtk = s.boolean("vtk", c.vtk);
     c.checkpoint_every = s.integer("checkpoint_every", c.checkpoint_every);
     if (c.checkpoint_every < 0) s.fail("checkpoint_every", "an integer >= 0 (steps; 0: off)");
@@ -165,7 +174,7 @@ inline void read_config(const std::string& path, RunConfig& c) {
   {
     auto s = root.section("protocol");
     const std::string type = s.choice("type", c.protocol.segments.size() > 1 ? "cyclic" : "monotonic",
-                                      {"cyclic", "monotonic", "file"});
+                                      {"cyclic", "monotonic", "file", "tension", "tension_compression", "repeated"});
     c.eps_c = s.number("eps_c", c.eps_c, positive());
     if (type == "file") {
       std::string file = s.text("file", "");
@@ -180,6 +189,17 @@ inline void read_config(const std::string& path, RunConfig& c) {
       } catch (const bdem::Error& e) {
         s.fail("multiples", std::string("increasing multiples of eps_c below 0.5 / eps_c (") + e.what() + ")");
       }
+    } else if (type == "tension") {  // final_strain: the tensile strain (> 0) of the pull
+      c.protocol = bdem::Protocol::direct_tension(s.number("final_strain", 1e-3, Range{0, 0.5, false, false}));
+    } else if (type == "tension_compression") {
+      c.protocol = bdem::Protocol::tension_compression(
+          s.number("tensile_strain", 1e-3, Range{0, 0.5, false, false}),
+          s.number("final_strain", 0.5 * c.eps_c, Range{0, 0.5, false, false}));
+    } else if (type == "repeated") {  // Karsan & Jirsa: cycles to multiple * eps_c
+      const double multiple = s.number("multiple", 0.8, Range{0, 0.5 / c.eps_c, false, false});
+      const long cycles = s.integer("cycles", 10, 1, 10000);
+      c.protocol = bdem::Protocol::repeated(c.eps_c, multiple, std::size_t(cycles),
+                                            s.number("sigma_min", 0.5e6, non_negative()));
     } else {
       c.protocol = bdem::Protocol::monotonic(s.number("final_strain", 3.0 * c.eps_c, Range{0, 0.5, false, false}));
     }
@@ -196,7 +216,11 @@ inline Json bond_json(const BondParams& p) {
               {"tension_softening", p.tension_softening}, {"sigma_c", p.sigma_c},
               {"compression_softening", p.compression_softening}, {"rho_c", p.rho_c},
               {"cohesion", p.cohesion}, {"mu_b", p.mu_b}, {"shear_softening", p.shear_softening},
-              {"mu_r", p.mu_r}, {"w_c", p.w_c}, {"beta_p", p.beta_p},
+              {"mu_r", p.mu_r}, {"w_c", p.w_c},
+              {"compression_elastic_limit", p.compression_elastic_limit},
+              {"compression_plastic_fraction", p.compression_plastic_fraction},
+              {"tension_residual_opening", p.tension_residual_opening},
+              {"residual_compaction", p.residual_compaction}, {"crack_faces", p.crack_faces},
               {"softening", bdem::to_string(p.softening)}, {"break_tolerance", p.break_tolerance}};
 }
 inline Json contact_json(const bdem::LinearContact<double>::Params& p) {
@@ -226,7 +250,7 @@ inline Json config_json(const RunConfig& c, bool cyclic, const std::vector<doubl
                   {"time_step_safety", c.run.time_step_safety},
                   {"time_step_target", c.run.time_step_target},
                   {"adaptive_time_step", c.run.adaptive_time_step},
-                  {"output_every", c.run.output_every}, {"vtk", c.vtk},
+                  {"output_every", c.run.output_every}, {"glue_depth", c.run.glue_depth}, {"vtk", c.vtk},
                   {"checkpoint_every", c.checkpoint_every}, {"checkpoint_minutes", c.checkpoint_minutes},
                   {"guard_max_move", c.guard_max_move}};
   if (cyclic)
@@ -314,6 +338,8 @@ inline double protocol_progress(const bdem::Protocol& p, std::size_t segment, do
     f = (strain - segment_start_strain) / std::max(1e-30, s.target - segment_start_strain);
   else if (s.kind == bdem::SegmentKind::unload_to_stress)
     f = (segment_start_stress - stress) / std::max(1e-30, segment_start_stress - s.target);
+  else if (s.kind == bdem::SegmentKind::pull_to_strain)
+    f = (segment_start_strain - strain) / std::max(1e-30, s.target + segment_start_strain);
   return (double(segment) + std::clamp(f, 0.0, 1.0)) / double(p.segments.size());
 }
 
@@ -632,7 +658,8 @@ inline int run(int argc, char** argv, bool cyclic) {
   append.append = restored;
   bdem::CsvWriter curve(work / "curve.csv", bdem::curve_columns(names), append);
   bdem::CsvWriter events(work / "crack_events.csv",
-                         {"bond", "i", "j", "phase_pair", "from", "to", "step", "cycle", "strain"}, append);
+                         {"bond", "i", "j", "phase_pair", "from", "to", "step", "cycle", "strain", "nx", "ny", "nz"},
+                         append);
   if (!restored) {
     std::string legend = "phase_pair:";
     for (std::size_t k = 0; k < names.size(); ++k) legend += " " + std::to_string(k) + " " + names[k];
@@ -658,14 +685,15 @@ inline int run(int argc, char** argv, bool cyclic) {
   };
   auto on_record = [&](const bdem::CurveRow& row) {
     curve.row(std::span<const double>(bdem::curve_values(row)));
-    d.cracks.update(sim.bonds(), sim.step_count(), rig.cycle(), rig.strain());
+    d.cracks.update(sim.bonds(), sim.step_count(), rig.cycle(), rig.strain(), &sim.particles().position);
     for (; d.events_written < d.cracks.events().size(); ++d.events_written) {
       const auto& e = d.cracks.events()[d.events_written];
       events.row({bdem::CsvCell(std::uint64_t(e.bond)), bdem::CsvCell(std::uint64_t(e.i)),
                   bdem::CsvCell(std::uint64_t(e.j)), bdem::CsvCell(std::uint64_t(e.pair)),
                   bdem::CsvCell(std::uint64_t(e.from)), bdem::CsvCell(std::uint64_t(e.to)),
                   bdem::CsvCell(std::uint64_t(e.step)), bdem::CsvCell(std::uint64_t(e.cycle)),
-                  bdem::CsvCell(e.strain)});
+                  bdem::CsvCell(e.strain), bdem::CsvCell(e.normal[0]), bdem::CsvCell(e.normal[1]),
+                  bdem::CsvCell(e.normal[2])});
     }
   };
   const double wall_before = d.wall_seconds;
@@ -820,6 +848,16 @@ inline int run(int argc, char** argv, bool cyclic) {
     s["cycles"] = cycles.size();
     s["energy_balance_error_max"] = worst_balance;
     s["quasi_static_indicator_max"] = worst_qs;
+    if (cfg.protocol.pulls()) {  // direct tension (rig/tension.hpp: what is computed)
+      const auto t = bdem::tension_response(rows, cfg.protocol, rig.height0());
+      s["tension"] = Json{{"f_t", t.f_t}, {"eps_t_peak", t.eps_t_peak}, {"E_t", t.E_t}, {"G_F", t.G_F},
+                          {"G_F_post_peak", t.G_F_post_peak}, {"eps_t_end", t.eps_t_end},
+                          {"cutoff", t.cutoff}, {"softened", t.softened},
+                          {"glued_particles", rig.bottom_glue().size() + rig.top_glue().size()}};
+      std::printf("tension: f_t %.3f MPa at eps_t %.3e, E_t %.2f GPa, G_F %.4g N/m (post-peak %.4g)%s\n",
+                  t.f_t / 1e6, t.eps_t_peak, t.E_t / 1e9, t.G_F, t.G_F_post_peak,
+                  t.softened ? "" : " (the stress did not fall below 1 % of f_t: a lower bound)");
+    }
     const Json source = read_json((work / "source.json").string());
     s["packing"] = source.at("packing");
     s["config_file"] = source.at("config_file");

@@ -1,7 +1,8 @@
 // Property test: 10^4 random strain paths per bond law, random parameters
 // per path. Along every path and at every step: the dissipated energy
 // (work in minus recoverable energy, SingleBondDriver) is never negative,
-// stresses are finite, damage lies in [0, 1] and never decreases.
+// stresses are finite, damage lies in [0, 1] and never decreases; a bond
+// kept as a crack face after breakage is driven on to the path's end.
 // Paths mix long ramps and single large jumps (one respond per jump), and
 // cross between tension and compression many times.
 #include <bdem/laws/cpm_bond.hpp>
@@ -37,7 +38,7 @@ void run(const char* name, MakeParams make, Range range, double max_step, Monoto
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   double worst = 0;  // most negative dissipation / work scale
-  long steps = 0, broken = 0;
+  long steps = 0, broken = 0, faces = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int path = 0; path < paths; ++path) {
     const bool coarse = path % 10 == 9;
@@ -48,7 +49,9 @@ void run(const char* name, MakeParams make, Range range, double max_step, Monoto
     double last_work = 0;
     const int segments = 3 + int(u(rng) * 8);
     bool bad = false;
-    for (int s = 0; s < segments && !d.broken() && !bad; ++s) {
+    // (a bond kept as a crack face goes on along the path)
+    auto gone = [&] { return d.broken() && !d.crack_face(); };
+    for (int s = 0; s < segments && !gone() && !bad; ++s) {
       bdem::StrainPoint<double> target;
       // Segments stay near the origin often enough to cross between
       // tension and compression repeatedly.
@@ -70,7 +73,7 @@ void run(const char* name, MakeParams make, Range range, double max_step, Monoto
                             std::isfinite(r.work) && std::isfinite(r.stored);
         const bool dmg = r.damage >= 0 && r.damage <= 1 && r.stress.damage >= 0 && r.stress.damage <= 1;
         const bool diss = coarse || (r.dissipated >= -tol && r.stored >= 0);
-        const bool mono = r.broken || monotone(prev, r.state);
+        const bool mono = gone() || monotone(prev, r.state);
         if (!coarse && scale > 0) worst = std::min(worst, r.dissipated / scale);
         if (!(finite && dmg && diss && mono)) {
           if (++failures < 20)
@@ -81,13 +84,15 @@ void run(const char* name, MakeParams make, Range range, double max_step, Monoto
           break;
         }
         prev = r.state;
-        if (r.broken) { ++broken; break; }
+        if (gone()) { ++broken; break; }
       }
     }
+    if (d.crack_face()) ++faces;
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%-18s %d paths (%d coarse), %ld steps, %ld broke, min dissipation/sum|dW| = %.3g, %.2f s\n",
-              name, paths, paths / 10, steps, broken, worst, secs);
+  std::printf("%-18s %d paths (%d coarse), %ld steps, %ld broke (removed), %ld went on as crack "
+              "faces, min dissipation/sum|dW| = %.3g, %.2f s\n",
+              name, paths, paths / 10, steps, broken, faces, worst, secs);
 }
 
 template <class R>
@@ -115,7 +120,15 @@ int main() {
         p.mu_r = p.mu_b * pick(rng, 0, 1);
         p.shear_softening = pick(rng, 2e-5, 1e-3);
         p.w_c = pick(rng, 0, 1) < 0.3 ? 1.0 : pick(rng, 0, 1);
-        p.beta_p = pick(rng, 0, 1) < 0.4 ? 0.0 : pick(rng, 0, 0.9);
+        // The paper's reading (damage only) on some paths, the revised
+        // paths of MODEL.md 2.3 on the others, with and without crack faces.
+        if (pick(rng, 0, 1) < 0.7) {
+          p.compression_elastic_limit = pick(rng, 0.3, 1);
+          p.compression_plastic_fraction = pick(rng, 0, 1);
+          p.tension_residual_opening = pick(rng, 0, 0.9);
+          p.residual_compaction = pick(rng, 0, 1) < 0.3 ? 0.0 : pick(rng, 2e-4, 5e-3);
+          p.crack_faces = pick(rng, 0, 1) < 0.6;
+        }
         p.softening = pick(rng, 0, 1) < 0.5 ? bdem::SofteningShape::linear
                                             : bdem::SofteningShape::exponential;
         p.break_tolerance = pick(rng, 0, 1) < 0.2 ? 0.0 : std::pow(10.0, pick(rng, -6, -2));
@@ -125,7 +138,8 @@ int main() {
       [](const C::State& a, const C::State& b) {
         return b.D_t >= a.D_t && b.D_c >= a.D_c && b.D_s >= a.D_s && b.D_t <= 1 && b.D_c <= 1 &&
                b.D_s <= 1 && b.kappa_t >= a.kappa_t && b.kappa_c >= a.kappa_c &&
-               b.kappa_s >= a.kappa_s && b.slip >= a.slip;
+               b.kappa_s >= a.kappa_s && b.slip >= a.slip && b.ep_t >= a.ep_t &&
+               b.ep_c >= a.ep_c && b.faces >= a.faces;
       },
       paths, 20180173);
 

@@ -71,7 +71,7 @@ void accepts(const char* what, std::function<void(Params&)> mutate) {
 void cyclic() {
   using P = bdem::CyclicDamageBond<double>::Params;
   accepts<P>("defaults", [](P&) {});
-  accepts<P>("edge values", [](P& p) { p.rho_c = 0; p.w_c = 0; p.mu_r = p.mu_b; p.beta_p = 0.99; p.break_tolerance = 0; });
+  accepts<P>("edge values", [](P& p) { p.rho_c = 0; p.w_c = 0; p.mu_r = p.mu_b; p.compression_plastic_fraction = 1; p.tension_residual_opening = 0.99; p.compression_elastic_limit = 1e-3; p.break_tolerance = 0; });
   for (double v : {-1.0, 0.0, nan, inf}) {
     rejects<P>("E_b", [v](P& p) { p.E_b = v; });
     rejects<P>("alpha", [v](P& p) { p.alpha = v; });
@@ -90,8 +90,13 @@ void cyclic() {
   rejects<P>("w_c", [](P& p) { p.w_c = -0.01; });
   rejects<P>("w_c", [](P& p) { p.w_c = 1.01; });
   rejects<P>("w_c", [](P& p) { p.w_c = nan; });
-  rejects<P>("beta_p", [](P& p) { p.beta_p = -0.1; });
-  rejects<P>("beta_p", [](P& p) { p.beta_p = 1.0; });
+  rejects<P>("compression_elastic_limit", [](P& p) { p.compression_elastic_limit = 0; });
+  rejects<P>("compression_elastic_limit", [](P& p) { p.compression_elastic_limit = 1.1; });
+  rejects<P>("compression_plastic_fraction", [](P& p) { p.compression_plastic_fraction = -0.1; });
+  rejects<P>("compression_plastic_fraction", [](P& p) { p.compression_plastic_fraction = 1.1; });
+  rejects<P>("tension_residual_opening", [](P& p) { p.tension_residual_opening = 1.0; });
+  rejects<P>("tension_residual_opening", [](P& p) { p.tension_residual_opening = -0.1; });
+  rejects<P>("residual_compaction", [](P& p) { p.residual_compaction = -1e-3; });
   rejects<P>("break_tolerance", [](P& p) { p.break_tolerance = -1e-6; });
   rejects<P>("break_tolerance", [](P& p) { p.break_tolerance = 1.0; });
   rejects<P>("softening", [](P& p) { p.softening = bdem::SofteningShape(7); });

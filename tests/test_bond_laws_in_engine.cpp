@@ -8,8 +8,15 @@
 //  * a three-sphere bar with one bond weaker in compression is compressed
 //    past its peak, unloaded to zero force and reloaded: unloading follows
 //    the secant of the softened bond in series with the elastic one (or
-//    stops at the plastic target with beta_p > 0), reloading retraces it to
-//    the unloading point and rejoins the envelope, and the bar never breaks.
+//    stops at the plastic target with a plastic fraction > 0), reloading
+//    retraces it to the unloading point and rejoins the envelope, and the
+//    bar never breaks;
+//  * a two-sphere bar whose bond keeps crack faces is pulled until the bond
+//    breaks in tension, then pushed back: the pair carries nothing while the
+//    crack is open, compression once the distance is back at the bond's
+//    residual opening (with the bond's stiffness), and friction mu_r times
+//    that compression when sheared; the row stays in the store and the pair
+//    never enters the contact list.
 // The end spheres are driven kinematically (huge mass, prescribed velocity);
 // the free spheres are damped (Cundall).
 #include "check.hpp"
@@ -132,7 +139,7 @@ void compression_loop(double beta_p) {
   const Law::Params aa = strong();
   Law::Params ab = strong();
   ab.sigma_c = 1e6;  // weaker in compression: the softening localises here
-  ab.beta_p = beta_p;
+  ab.compression_plastic_fraction = beta_p;
   SimulationSettings<double> set;
   set.local_damping = 0.6;
   Simulation<Model> sim(bar({0, 0, 1}), table(aa, ab, strong()), set);
@@ -171,8 +178,8 @@ void compression_loop(double beta_p) {
   CHECK(sim.bonds().size() == 2);
   // Expected unloading line: weak bond secant (to its plastic target) in
   // series with the elastic strong bond.
-  const double ec0 = ab.sigma_c / ab.E_b;
-  const double ep = beta_p * (kappa - ec0);
+  // (no hardening: the plastic fraction of the inelastic strain kappa - f/E)
+  const double ep = beta_p * (kappa - Law::compression_envelope(ab, kappa) / ab.E_b);
   const double k_weak = Law::compression_envelope(ab, kappa) / (kappa - ep) * area / L0;
   const double k_strong = aa.E_b * area / L0;
   const double k_series = 1 / (1 / k_weak + 1 / k_strong);
@@ -181,7 +188,7 @@ void compression_loop(double beta_p) {
   for (const auto& pt : unload)
     if (pt.force > 0.1 * f_un && pt.force < 0.9 * f_un)
       worst = std::max(worst, std::abs(pt.force - k_series * (pt.u - u_plastic)) / f_un);
-  std::printf("compression loop (beta_p = %.2f): unload from %.6e N at u = %.6e m, residual u = %.6e m "
+  std::printf("compression loop (plastic fraction %.2f): unload from %.6e N at u = %.6e m, residual u = %.6e m "
               "(expected %.6e), unloading-line error %.3g of the force, reload force at u1 %.6e N\n",
               beta_p, f_un, u1, u_res, u_plastic, worst, f_at_u1);
   CHECK(worst < 0.01);
@@ -198,10 +205,75 @@ void compression_loop(double beta_p) {
     else CHECK(sim.bonds().damage[b] == 0.0);
   }
 }
+void crack_face_bar() {
+  Law::Params p = strong();
+  p.crack_faces = true;
+  p.tension_residual_opening = 0.25;
+  p.mu_r = 0.6;
+  p.mu_b = 0.8;
+  SimulationSettings<double> set;
+  set.local_damping = 0.6;
+  Simulation<Model> sim(bar({0, 0}), table(p, p, p), set);
+  CHECK(sim.create_bonds({0.05, 1.0}) == 1);
+  // (both spheres are driven: the step of a free sphere of this size)
+  sim.set_time_step(0.2 * std::sqrt(m / (p.E_b * area / L0)));
+  auto& P = sim.particles();
+  auto strain = [&] { return ((P.position[1] - P.position[0]).norm() - L0) / L0; };
+  const double V = 2e-4;
+  P.velocity[1] = Vec3<double>(V, 0, 0);
+  std::uint64_t guard = 0;
+  while (sim.bonds().broken.empty() && ++guard < 3000000) sim.step();
+  CHECK(sim.bonds().broken.size() == 1);
+  if (sim.bonds().broken.empty()) return;
+  const auto& br = sim.bonds().broken.front();
+  CHECK(br.mode == BondFailure::tension);
+  CHECK(br.crack_face);
+  CHECK(sim.bonds().size() == 1);   // the row stays ...
+  CHECK(sim.bonds().intact() == 0);  // ... as a crack face
+  CHECK(sim.bonds().crack_faces() == 1);
+  const auto state = [&] { return std::as_const(sim).bonds().state[0]; };
+  // The residual opening, in closed form: a quarter of the inelastic
+  // opening kappa - f_t(kappa)/E at breakage (linear softening).
+  const double kappa = state().kappa_t, e0 = p.sigma_t / p.E_b;
+  const double ft = p.sigma_t * std::max(0.0, 1 - (kappa - e0) / p.tension_softening);
+  const double open = 0.25 * (kappa - ft / p.E_b);
+  CHECK_REL(state().ep_t, open, 1e-12);
+  // Back towards the faces: nothing until they meet.
+  P.velocity[1] = Vec3<double>(-V, 0, 0);
+  double worst_open = 0;
+  while (strain() > open + 1e-6) {
+    sim.step();
+    worst_open = std::max(worst_open, std::abs(sim.bonds().normal_force[0]));
+  }
+  CHECK(worst_open == 0.0);
+  // Closed: the bond's compressive stiffness from the residual opening.
+  while (strain() > open - 2e-4) sim.step();
+  const double want = p.E_b * area * (strain() - open);
+  std::printf("crack-face bar: broke at kappa %.6e, residual opening %.6e, closed force %.6e N "
+              "(expected %.6e), force while open %.3g N\n",
+              kappa, open, sim.bonds().normal_force[0], want, worst_open);
+  CHECK_REL(sim.bonds().normal_force[0], want, 0.02);
+  CHECK(sim.active_contacts() == 0);
+  // Sheared while closed: friction mu_r times the compression, once sliding.
+  P.velocity[1] = Vec3<double>(0, V, 0);
+  for (int k = 0; k < 20000; ++k) sim.step();
+  const double fn = -sim.bonds().normal_force[0];
+  const double tau = std::as_const(sim).bonds().shear_displacement[0].norm() * p.alpha * p.E_b / L0;
+  CHECK(fn > 0);
+  CHECK_REL(tau * area, p.mu_r * fn, 0.02);
+  // Opened again: nothing, and the shear displacement is forgotten.
+  P.velocity[1] = Vec3<double>(V, 0, 0);
+  while (strain() < open + 1e-4) sim.step();
+  sim.step();
+  CHECK(sim.bonds().normal_force[0] == 0.0);
+  CHECK(std::as_const(sim).bonds().shear_displacement[0].norm() == 0.0);
+  CHECK(sim.bonds().broken.size() == 1);  // recorded once
+}
 }  // namespace
 
 int main() {
   pulled_bar();
+  crack_face_bar();
   compression_loop(0.0);
   compression_loop(0.4);
   return check::report("bond_laws_in_engine");

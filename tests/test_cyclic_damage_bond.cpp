@@ -3,7 +3,10 @@
 // (linear and exponential softening), secant and plastic unloading and
 // reloading, crack closure with w_c = 1 and w_c = 0, the compressive plateau,
 // Mohr-Coulomb growth with compression, breakage step and mode, monotonic
-// damage.
+// damage; the revised paths of MODEL.md 2.3: compressive hardening with
+// elastic unloading, the plastic part of the softening compaction, the
+// residual tensile opening, the residual that fades, and crack faces
+// (closure at the residual opening, friction, nothing while open).
 #include <bdem/laws/cyclic_damage_bond.hpp>
 #include <bdem/laws/single_bond_driver.hpp>
 
@@ -210,16 +213,18 @@ void shear_capacity_grows_with_compression() {
   near(d.stress().shear.norm(), q.mu_r * sn, q.cohesion, "residual friction", 1e-5);
 }
 
-// Secant unloading and reloading in tension, and the plastic target.
+// Secant unloading and reloading in tension, and the residual opening:
+// a fraction beta_p of the inelastic opening kappa - f_t(kappa)/E.
 void unload_reload_tension(double beta_p) {
   P p = base(bdem::SofteningShape::exponential);
-  p.beta_p = beta_p;
+  p.tension_residual_opening = beta_p;
   Driver d(p);
   const double e0 = p.sigma_t / p.E_b;
   const double kappa = 2.5e-4;
   d.ramp({kappa}, 500);
   near(d.stress().normal, ft(p, kappa), p.sigma_t, "on the envelope before unloading");
-  const double ep = beta_p * (kappa - e0);
+  const double ep = beta_p * (kappa - ft(p, kappa) / p.E_b);
+  check(kappa - e0 > 0, "past the tensile peak");
   const double k_un = ft(p, kappa) / (kappa - ep);
   const auto Dt = d.state().D_t;
   near(Dt, 1 - k_un / p.E_b, 1.0, "D_t = loss of the unloading stiffness");
@@ -245,15 +250,16 @@ void unload_reload_tension(double beta_p) {
   }
 }
 
+// Past the compressive peak (no hardening): the plastic part beta_p of the
+// inelastic compaction kappa - f_c(kappa)/E stays, the rest is damage.
 void unload_reload_compression(double beta_p) {
   P p = base(bdem::SofteningShape::linear);
-  p.beta_p = beta_p;
+  p.compression_plastic_fraction = beta_p;
   Driver d(p);
-  const double e0 = p.sigma_c / p.E_b;
   const double kappa = 1.6e-3;
   d.ramp({-kappa}, 800);
   near(d.stress().normal, -fc(p, kappa), p.sigma_c, "compression envelope before unloading");
-  const double ep = beta_p * (kappa - e0);
+  const double ep = beta_p * (kappa - fc(p, kappa) / p.E_b);
   const double k_un = fc(p, kappa) / (kappa - ep);
   for (const auto& r : d.ramp({-ep}, 200)) {
     const double e = -r.prescribed.normal;  // compressive magnitude
@@ -323,7 +329,10 @@ void mixed_failure() {
 void damage_monotone() {
   for (auto shape : {bdem::SofteningShape::linear, bdem::SofteningShape::exponential}) {
     P p = base(shape);
-    p.beta_p = 0.3;
+    p.compression_elastic_limit = 0.6;
+    p.compression_plastic_fraction = 0.5;
+    p.tension_residual_opening = 0.3;
+    p.residual_compaction = 2e-3;
     p.w_c = 0.5;
     Driver d(p);
     Law::State prev{};
@@ -335,7 +344,8 @@ void damage_monotone() {
       check(r.state.D_t >= prev.D_t && r.state.D_c >= prev.D_c && r.state.D_s >= prev.D_s,
             "damage never decreases");
       check(r.state.kappa_t >= prev.kappa_t && r.state.kappa_c >= prev.kappa_c &&
-                r.state.kappa_s >= prev.kappa_s && r.state.slip >= prev.slip,
+                r.state.kappa_s >= prev.kappa_s && r.state.slip >= prev.slip &&
+                r.state.ep_t >= prev.ep_t && r.state.ep_c >= prev.ep_c,
             "history never decreases");
       check(r.dissipated >= -1e-9 * std::max(1.0, std::abs(r.work)), "dissipation >= 0", r.dissipated);
       prev = r.state;
@@ -386,6 +396,137 @@ void reversed_slip() {
   d.ramp({0.0, V(0, 9e-4, 0)}, 400);
   near(d.state().D_s, 1 - hs(p, 9e-4), 1, "D_s at the same |gamma| sideways");
 }
+
+// Hardening (elastic limit 0.6 sigma_c): the parabola from the limit with
+// the elastic slope, peak sigma_c at eps_c0 = (2 - 0.6) sigma_c / E;
+// unloading from the hardening range is elastic (D_c = 0) to the plastic
+// compaction kappa - f/E; from the softening range the plastic compaction
+// grows by a fraction of the inelastic strain added past the peak.
+void compressive_hardening() {
+  P p = base(bdem::SofteningShape::linear);  // sigma_c 30 MPa, E 30 GPa
+  p.compression_elastic_limit = 0.6;
+  p.compression_plastic_fraction = 0.4;
+  const double E = p.E_b, sc = p.sigma_c, ee = 0.6 * sc / E, e0 = 1.4 * sc / E;
+  auto env = [&](double k) {
+    if (k <= ee) return E * k;
+    if (k <= e0) {
+      const double x = (k - ee) / (e0 - ee);
+      return 0.6 * sc + 0.4 * sc * x * (2 - x);
+    }
+    return sc * (p.rho_c + (1 - p.rho_c) * soft(p, k - e0, p.compression_softening));
+  };
+  near(p.eps_c0(), e0, e0, "peak strain of the hardening parabola");
+  Driver d(p);
+  for (const auto& r : d.ramp({-1.2e-3}, 600))
+    near(r.stress.normal, -env(-r.prescribed.normal), sc, "hardening envelope");
+  // Tangent continuity at the elastic limit: the slope just past it is E.
+  near(env(ee + 1e-9) - env(ee), E * 1e-9, sc * 1e-9, "hardening leaves the elastic line at its slope", 1e-5);
+  const double k1 = 1.2e-3, ep1 = k1 - env(k1) / E;
+  near(d.state().ep_c, ep1, 1e-3, "hardening compaction is plastic");
+  check(d.state().D_c == 0, "no damage in the hardening range", d.state().D_c, 0);
+  for (const auto& r : d.ramp({-ep1}, 200))
+    near(r.stress.normal, E * (r.prescribed.normal + ep1), sc, "elastic unloading from hardening");
+  near(d.stress().normal, 0.0, sc, "stress-free at the plastic compaction");
+  // Reloading retraces the elastic line and meets the envelope at k1.
+  for (const auto& r : d.ramp({-k1}, 200))
+    near(r.stress.normal, E * (r.prescribed.normal + ep1), sc, "elastic reloading");
+  // Past the peak: the split.
+  const double k2 = 2.0e-3;
+  d.ramp({-k2}, 400);
+  near(d.stress().normal, -env(k2), sc, "softening envelope after hardening");
+  const double peak = e0 - sc / E;
+  const double ep2 = peak + 0.4 * ((k2 - env(k2) / E) - peak);
+  near(d.state().ep_c, ep2, 1e-3, "softening compaction: plastic fraction of the inelastic strain");
+  near(d.state().D_c, 1 - env(k2) / (E * (k2 - ep2)), 1, "D_c: loss of unloading stiffness");
+  const double k_un = env(k2) / (k2 - ep2);
+  for (const auto& r : d.ramp({-ep2}, 200))
+    near(r.stress.normal, k_un * (r.prescribed.normal + ep2), sc, "damaged unloading to the plastic compaction");
+  near(d.stress().normal, 0.0, sc, "stress-free at the plastic compaction after softening");
+  // Into tension from the compacted state: the tensile envelope strain is
+  // measured from the compaction; stiffness (1 - D_c) E.
+  d.step(-ep2 + 2e-5);
+  near(d.stress().normal, k_un * 2e-5, sc, "tension after crushing: (1 - D_c) E from the compaction");
+}
+
+// The residual fades with compaction past the peak: with residual_compaction
+// > 0 the envelope sigma_c (rho exp(-x/scale) + (1 - rho) s(x)) goes on
+// falling after the softening branch has ended.
+void residual_fades() {
+  P p = base(bdem::SofteningShape::linear);
+  p.residual_compaction = 2e-3;
+  const double e0 = p.sigma_c / p.E_b;
+  Driver d(p);
+  for (const auto& r : d.ramp({-8e-3}, 4000)) {
+    const double k = -r.prescribed.normal;
+    const double want = k <= e0 ? p.E_b * k
+                                : p.sigma_c * (p.rho_c * std::exp(-(k - e0) / 2e-3) +
+                                               (1 - p.rho_c) * soft(p, k - e0, p.compression_softening));
+    near(r.stress.normal, -want, p.sigma_c, "fading residual");
+  }
+  check(-d.stress().normal < 0.1 * p.rho_c * p.sigma_c, "the residual is mostly gone at 8e-3",
+        -d.stress().normal, p.rho_c * p.sigma_c);
+  check(!d.broken(), "compression alone never breaks a bond");
+  // The damage-only plateau, for comparison, stays.
+  Driver q(base(bdem::SofteningShape::linear));
+  q.ramp({-8e-3}, 4000);
+  near(-q.stress().normal, p.rho_c * p.sigma_c, p.sigma_c, "the plateau without fading");
+}
+
+// Crack faces: a bond broken in tension keeps its pair; the faces are open
+// (nothing carried, shear forgotten) above the residual opening, and carry
+// the bond's compressive branch and friction mu_r below it. Without crack
+// faces the same history leaves nothing.
+void crack_faces() {
+  P p = base(bdem::SofteningShape::linear);
+  p.crack_faces = true;
+  p.tension_residual_opening = 0.3;
+  Driver d(p);
+  d.ramp({2e-3}, 2000);
+  check(d.broken() && d.crack_face(), "broken, with crack faces");
+  check(d.breakage().mode == bdem::BondFailure::tension, "tensile breakage");
+  const double kappa = d.state().kappa_t;
+  const double open = 0.3 * (kappa - ft(p, kappa) / p.E_b);
+  near(d.state().ep_t, open, 1e-3, "residual opening at breakage");
+  check(d.stress().normal == 0, "an open crack carries nothing");
+  double worst = 0;
+  for (const auto& r : d.ramp({open + 1e-9}, 300)) worst = std::max(worst, std::abs(r.stress.normal));
+  check(worst == 0, "nothing carried until the faces meet", worst, 0);
+  // Closed: the bond's compressive stiffness (w_c = 1) from the opening.
+  for (const auto& r : d.ramp({open - 4e-4}, 100))
+    near(r.stress.normal, std::min(0.0, p.E_b * (r.prescribed.normal - open)), p.sigma_c,
+         "closed face: E (eps - opening)");
+  // Friction: shear while closed slides at mu_r |sigma_n|, no cohesion.
+  const double sn = p.E_b * 4e-4;
+  d.ramp({open - 4e-4, V(0, 3e-3, 0)}, 3000);
+  near(d.stress().shear.norm(), p.mu_r * sn, p.sigma_c, "crack-face friction mu_r |sigma_n|");
+  check(d.stress().damage == 1, "a crack face reports full damage");
+  // Reopened: nothing, and the shear displacement is forgotten.
+  d.step(open + 1e-5, V(0, 3e-3, 0));
+  check(d.stress().normal == 0 && d.stress().shear.norm() == 0, "reopened: nothing carried");
+  check(d.shear_elastic().norm() == 0, "reopened: shear displacement forgotten");
+  // Closing again in one step: the shear starts from the step's increment.
+  d.step(open - 1e-4, V(1e-5, 3e-3, 0));
+  near(d.stress().normal, p.E_b * -1e-4, p.sigma_c, "closes again");
+  near(d.stress().shear.norm(), p.alpha * p.E_b * 1e-5, p.sigma_c, "fresh shear on closure");
+  check(d.dissipated() >= 0, "dissipation >= 0 through breakage and faces", d.dissipated());
+  // Without crack faces the same path carries nothing after breakage.
+  P q = p;
+  q.crack_faces = false;
+  Driver g(q);
+  g.ramp({2e-3}, 2000);
+  g.ramp({open - 4e-4}, 100);
+  check(g.broken() && !g.crack_face() && g.stress().normal == 0, "without faces: nothing");
+  // A bond failing in shear under compression stays closed: it carries its
+  // compression on the breaking step and after.
+  P r = p;
+  r.break_tolerance = 1e-2;
+  Driver h(r);
+  h.step(-4e-4);
+  for (int k = 1; k <= 4000 && !h.broken(); ++k) h.step(-4e-4, V(k * 2e-6, 0, 0));
+  check(h.broken() && h.breakage().mode == bdem::BondFailure::shear, "shear failure under compression");
+  near(h.stress().normal, -r.E_b * 4e-4, r.sigma_c, "the compression goes on through breakage");
+  near(h.stress().shear.norm(), r.mu_r * r.E_b * 4e-4, r.sigma_c, "and so does friction");
+}
 }  // namespace
 
 int main() {
@@ -405,6 +546,9 @@ int main() {
   damage_monotone();
   slip_direction();
   reversed_slip();
+  compressive_hardening();
+  residual_fades();
+  crack_faces();
   std::printf("%d checks, %d failures\n", checks, failures);
   return failures == 0 ? 0 : 1;
 }

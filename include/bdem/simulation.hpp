@@ -641,7 +641,8 @@ public:
       ok = ok && B.id.size() == nb && B.j.size() == nb && B.pair.size() == nb &&
            B.length0.size() == nb && B.area.size() == nb && B.branch_i.size() == nb &&
            B.shear_displacement.size() == nb && B.state.size() == nb &&
-           B.normal_force.size() == nb && B.damage.size() == nb && created >= nb + B.broken.size();
+           B.normal_force.size() == nb && B.damage.size() == nb &&
+           created + B.crack_faces() >= nb + B.broken.size();
       ok = ok && C.j.size() == nc && C.shear_displacement.size() == nc && C.touching.size() == nc &&
            C.bonded.size() == nc && C.normal_force.size() == nc;
       ok = ok && (built_at_.empty() || built_at_.size() == n);
@@ -693,6 +694,7 @@ private:
     BondFailure mode;
     Vec3<S> position;
     S normal_strain, shear_strain;
+    bool crack_face;  // the row stays: its pair is a crack face (MODEL.md 2.4)
   };
 
   class Clock {
@@ -1004,7 +1006,7 @@ private:
       const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
       finish(b, e.shear * l0, force_j.dot(f.relative_velocity), s.normal * area, s.damage, e.normal,
              s.failure, force_j, f.arm_j.cross(force_j), f.arm_i.cross(force_j), [&] {
-               return Breakage{b, s.failure, x[i] + f.arm_i, e.normal, e.shear.norm()};
+               return Breakage{b, s.failure, x[i] + f.arm_i, e.normal, e.shear.norm(), s.crack_face};
              });
     };
     std::size_t k = b0;
@@ -1018,6 +1020,7 @@ private:
         const BondBatchInput in{bi, bj, x, v, w, branch, length0, shear, dt, list};
         BondBatch t;
         BondFailure failure[BondBatch::size];
+        bool crack_face[BondBatch::size];
         const bool prefetch_partners = P.size() >= partner_prefetch_min_particles;
         auto column = [&](const double (&a)[3][BondBatch::size], std::size_t q) {
           return Vec3<S>(a[0][q], a[1][q], a[2][q]);
@@ -1042,6 +1045,7 @@ private:
             t.stress_normal[q] = st.normal;
             t.damage[q] = st.damage;
             failure[q] = st.failure;
+            crack_face[q] = st.crack_face;
             for (int d = 0; d < 3; ++d) {
               t.strain_shear[d][q] = e.shear[d];
               t.stress_shear[d][q] = st.shear[d];
@@ -1058,7 +1062,7 @@ private:
                    t.strain_normal[q], failure[q], column(t.force, q), column(t.torque_j, q),
                    column(t.torque_i, q), [&] {
                      return Breakage{c, failure[q], x[bi[c]] + column(t.arm_i, q), t.strain_normal[q],
-                                     column(t.strain_shear, q).norm()};
+                                     column(t.strain_shear, q).norm(), crack_face[q]};
                    });
           }
           k += n;
@@ -1129,27 +1133,35 @@ private:
     }
   }
 
-  // Records the broken bonds (bond order), frees their contact candidates.
-  // The rows are compacted by compact_broken().
+  // Records the broken bonds (bond order), frees the contact candidates of
+  // the removed ones (a crack face keeps its pair out of the contacts). The
+  // removed rows are compacted by compact_broken().
   void record_broken() {
     auto& B = bonds_;
     for (const auto& k : breakages_) {
       const std::size_t b = k.bond;
       B.broken.push_back({B.id[b], B.i[b], B.j[b], B.pair[b], k.mode, step_, time_, k.position,
-                          k.normal_strain, k.shear_strain});
+                          k.normal_strain, k.shear_strain, k.crack_face});
     }
     const auto& P = particles_;
     for (const auto& k : breakages_) {
+      if (k.crack_face) continue;
       const Index i = B.i[k.bond], j = B.j[k.bond];
       const S overlap = P.radius[i] + P.radius[j] - (P.position[j] - P.position[i]).norm();
       contacts_.release_bond(i, j, overlap);
+      contact_lists_valid_ = false;
     }
-    contact_lists_valid_ = false;
   }
   void compact_broken() {
     bonds_broke_ = true;
+    const bool removes = std::any_of(breakages_.begin(), breakages_.end(),
+                                     [](const Breakage& k) { return !k.crack_face; });
+    if (!removes) {  // (crack faces only: the rows, routes and lists stand)
+      breakages_.clear();
+      return;
+    }
     remove_.assign(bonds_.size(), 0);
-    for (const auto& k : breakages_) remove_[k.bond] = 1;
+    for (const auto& k : breakages_) remove_[k.bond] = !k.crack_face;
     std::size_t kept = 0;
     for (std::size_t b = 0; b < bonds_.size(); ++b)
       if (!remove_[b]) strain_normal_[kept++] = strain_normal_[b];

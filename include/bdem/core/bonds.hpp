@@ -1,7 +1,8 @@
 #pragma once
 // Structure-of-arrays store of cohesive bonds (MODEL.md 2.2) with the law's
-// history per bond. Broken bonds are compacted out; their records are kept
-// for crack output.
+// history per bond. Broken bonds are compacted out, unless their law keeps
+// the pair as a crack face (the row stays); their records are kept for
+// crack output.
 #include <bdem/core/law_state_column.hpp>
 #include <bdem/core/phase_table.hpp>
 #include <bdem/core/vector.hpp>
@@ -24,12 +25,13 @@ struct BrokenBond {
   Vec3<S> position = Vec3<S>::Zero();  // contact point at breakage
   S normal_strain = S(0);              // eps_n at breakage
   S shear_strain = S(0);               // |u_s| / L0 at breakage
+  bool crack_face = false;             // its row stayed: the pair is a crack face
 
   // Checkpoints (io/checkpoint.hpp): field by field (Vec3 is not trivially copyable).
   template <class Archive>
   void checkpoint(Archive& a) {
     a(id); a(i); a(j); a(pair); a(mode); a(step); a(time); a(position);
-    a(normal_strain); a(shear_strain);
+    a(normal_strain); a(shear_strain); a(crack_face);
   }
 };
 
@@ -54,7 +56,14 @@ public:
 
   std::vector<BrokenBond<S>> broken;  // the crack record
 
+  // Rows: intact bonds and the crack faces of broken ones (those whose law
+  // kept the pair, BondStress::crack_face).
   std::size_t size() const { return i.size(); }
+  std::size_t crack_faces() const {
+    return std::size_t(std::count_if(broken.begin(), broken.end(),
+                                     [](const BrokenBond<S>& b) { return b.crack_face; }));
+  }
+  std::size_t intact() const { return created_ - broken.size(); }
   bool empty() const { return i.empty(); }
   // Bonds ever created (intact + broken): the range of `id`.
   std::size_t created() const { return created_; }

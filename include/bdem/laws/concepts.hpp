@@ -47,7 +47,9 @@ struct BondStress {
   S normal = S(0);
   Vec3<S> shear = Vec3<S>::Zero();
   S damage = S(0);                          // scalar damage for output, in [0, 1]
-  BondFailure failure = BondFailure::none;  // != none: remove the bond now
+  BondFailure failure = BondFailure::none;  // != none: the bond broke now (recorded) ...
+  bool crack_face = false;                  // ... and its pair stays as a crack face
+                                            // (kept in the store), else it is removed
 };
 
 template <class L>

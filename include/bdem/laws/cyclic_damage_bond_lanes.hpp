@@ -4,8 +4,9 @@
 // envelopes' elastic side or unloads, and does not slip or fail. That is
 // most bonds in most steps; the kernel evaluates them W at a time, writes
 // the kappa that grew (still elastic), and leaves every other bond (damage
-// grows, Mohr-Coulomb slip, failure, a plastic offset beta_p > 0) to the
-// scalar respond(), which then runs from the untouched state. The
+// or plastic strain grows, Mohr-Coulomb slip, failure, a crack face) to the
+// scalar respond(), which then runs from the untouched state. Plastic
+// offsets already reached are read from the state. The
 // operations are respond()'s, lane by lane and in its order, so results
 // are bit-identical (tests/test_parallel_engine.cpp runs every width
 // against the scalar law).
@@ -34,7 +35,7 @@ struct BondLawLanes<CyclicDamageBond<double>> {
     alignas(64) double E[max_pairs] = {}, G[max_pairs] = {}, recovery[max_pairs] = {},
                        cohesion[max_pairs] = {}, mu_r[max_pairs] = {}, mu_span[max_pairs] = {},
                        break_tolerance[max_pairs] = {}, eps_t0[max_pairs] = {},
-                       eps_c0[max_pairs] = {}, beta_p[max_pairs] = {};
+                       eps_ce[max_pairs] = {};
     bool usable = false;
   };
   using Kernel = unsigned (*)(const Table&, const PairIndex* pair, Hot* state, const Index* list,
@@ -54,8 +55,7 @@ struct BondLawLanes<CyclicDamageBond<double>> {
       t.mu_span[k] = p.mu_b - p.mu_r;
       t.break_tolerance[k] = p.break_tolerance;
       t.eps_t0[k] = p.eps_t0();
-      t.eps_c0[k] = p.eps_c0();
-      t.beta_p[k] = p.beta_p;
+      t.eps_ce[k] = p.eps_ce();
     }
     return t;
   }
@@ -92,20 +92,19 @@ inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<dou
     const L kappa_t = from_state(&Hot::kappa_t), kappa_c = from_state(&Hot::kappa_c);
     const L D_t = from_state(&Hot::D_t), D_c = from_state(&Hot::D_c), D_s = from_state(&Hot::D_s);
     const L eps = L::load(&t.strain_normal[q]);
-    // (beta_p = 0: no plastic offsets; the other lanes go to respond())
-    const L ept = zero, epc = zero, offset = ept - epc;
+    const L ept = from_state(&Hot::ep_t), epc = from_state(&Hot::ep_c), offset = ept - epc;
     const auto tension = less_equal(offset, eps);
     const unsigned tension_bits = unsigned(L::bits(tension));
     const L et = eps + epc, ec = ept - eps;
     const unsigned grow_t = tension_bits & unsigned(L::bits(less(kappa_t, et)));
     const unsigned grow_c = ~tension_bits & unsigned(L::bits(less(kappa_c, ec)));
     unsigned fallback = (grow_t & unsigned(L::bits(less(field(tab.eps_t0), et)))) |
-                        (grow_c & unsigned(L::bits(less(field(tab.eps_c0), ec)))) |
-                        unsigned(L::bits(less(zero, field(tab.beta_p))));
+                        (grow_c & unsigned(L::bits(less(field(tab.eps_ce), ec))));
     const L sigma_tension = (one - D_t) * (one - D_c) * E * (eps - offset);
     const L sigma_compression = (one - D_c) * (one - field(tab.recovery) * D_t) * E * (eps - offset);
     const L sigma = select(tension, sigma_tension, sigma_compression);
-    // Shear: elastic trial, Mohr-Coulomb limit (slip goes to respond()).
+    // Shear: elastic trial, Mohr-Coulomb limit (slip goes to respond(), and
+    // so does a crack face: its xi is at most the breaking tolerance).
     const L G = field(tab.G);
     const L minus_sigma = zero - sigma;  // (a zero sigma gives fr = 0 either way)
     const L fr = select(positive(minus_sigma), minus_sigma, zero);

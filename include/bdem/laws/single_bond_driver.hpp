@@ -21,9 +21,12 @@
 //    stiffnesses on the two sides of the crossing);
 //  * a step in which the bond breaks is integrated up to the breaking point
 //    (found by bisection); the energy stored there is released (dissipated).
-// Once the law reports a failure the bond is gone: stresses and stored
-// energy are zero from that step on and the failure (mode, step, strains,
-// and the phase-pair index given by the user) is kept.
+//  * a crack face that opens or closes inside a step is integrated over its
+//    closed part only (found by bisection).
+// Once the law reports a failure (mode, step, strains and the phase-pair
+// index given by the user are kept) the bond is gone: stresses and stored
+// energy are zero from that step on, unless the law keeps the pair as a
+// crack face (BondStress::crack_face), which the driver goes on driving.
 #include <bdem/core/error.hpp>
 #include <bdem/core/phase_table.hpp>
 #include <bdem/core/vector.hpp>
@@ -48,7 +51,7 @@ struct BondStep {
   using S = typename L::Scalar;
   StrainPoint<S> prescribed;              // the step's target
   Vec3<S> shear_elastic = Vec3<S>::Zero();// shear strain after the law's correction
-  BondStress<S> stress;                   // as returned by the law (zero once broken)
+  BondStress<S> stress;                   // as returned by the law (zero once removed)
   typename L::State state{};
   S damage = S(0);
   S work = S(0), stored = S(0), dissipated = S(0);
@@ -81,7 +84,7 @@ public:
   const BondStep<L>& step(const StrainPoint<S>& target) {
     BondStep<L>& r = last_;
     r.prescribed = target;
-    if (!broken_) {
+    if (!broken_ || faces_) {
       const State before = state_;
       const S d_normal = target.normal - total_.normal;
       const Vec3<S> d_shear = target.shear - total_.shear;
@@ -89,8 +92,10 @@ public:
       e.normal = target.normal;
       e.shear = shear_el_ + d_shear;
       const BondStress<S> st = L::respond(params_, state_, e);
-      if (st.failure != BondFailure::none) {
-        // Work up to the breaking point t* (last intact point of the step).
+      const bool breaks = st.failure != BondFailure::none;
+      if (breaks) {
+        // Work up to the breaking point t* (last intact point of the step);
+        // a pair kept as a crack face then goes on from the face's response.
         S lo = S(0), hi = S(1);
         BondStress<S> at = last_stress_;
         for (int it = 0; it < 60; ++it) {
@@ -105,6 +110,26 @@ public:
         }
         work_ += S(0.5) * (last_stress_.normal + at.normal) * lo * d_normal +
                  S(0.5) * (last_stress_.shear + at.shear).dot(lo * d_shear);
+        if (st.crack_face)
+          work_ += S(0.5) * (at.normal + st.normal) * (S(1) - lo) * d_normal +
+                   S(0.5) * (at.shear + st.shear).dot((S(1) - lo) * d_shear);
+      } else if (faces_ && (last_stress_.normal == S(0)) != (st.normal == S(0))) {
+        // A crack face opens or closes inside the step: the work of the
+        // closed part only (an open face carries nothing).
+        const bool closing = last_stress_.normal == S(0);
+        S lo = S(0), hi = S(1);
+        for (int it = 0; it < 60; ++it) {
+          const S t = S(0.5) * (lo + hi);
+          const bool closed = evaluate(before, t, d_normal, d_shear).normal != S(0);
+          (closed == closing ? hi : lo) = t;
+        }
+        if (closing) {
+          work_ += S(0.5) * st.normal * (S(1) - hi) * d_normal + S(0.5) * st.shear.dot(d_shear);
+        } else {
+          const BondStress<S> at = evaluate(before, lo, d_normal, d_shear);
+          work_ += S(0.5) * (last_stress_.normal + at.normal) * lo * d_normal +
+                   S(0.5) * (last_stress_.shear + at.shear).dot(lo * d_shear);
+        }
       } else if (last_stress_.normal * st.normal < S(0)) {
         // Normal stress reversal: split the normal work where it crosses zero.
         S lo = S(0), hi = S(1);
@@ -122,12 +147,15 @@ public:
         work_ += S(0.5) * (last_stress_.normal + st.normal) * d_normal +
                  S(0.5) * (last_stress_.shear + st.shear).dot(d_shear);
       }
-      if (st.failure != BondFailure::none) {
+      if (breaks) {
         broken_ = true;
+        faces_ = st.crack_face;
         brk_.mode = st.failure;
         brk_.phase = phase_;
         brk_.step = steps_;
         brk_.at = target;
+      }
+      if (breaks && !faces_) {
         shear_el_.setZero();
         last_stress_ = BondStress<S>{};
         last_stress_.failure = st.failure;
@@ -190,6 +218,7 @@ public:
   S stored() const { return stored_; }
   S dissipated() const { return work_ - stored_; }
   bool broken() const { return broken_; }
+  bool crack_face() const { return faces_; }
   const BondBreak<S>& breakage() const { return brk_; }
   std::size_t steps() const { return steps_; }
   PairIndex phase() const { return phase_; }
@@ -211,7 +240,7 @@ private:
   Vec3<S> shear_el_ = Vec3<S>::Zero();
   BondStress<S> last_stress_{};
   S work_ = S(0), stored_ = S(0);
-  bool broken_ = false;
+  bool broken_ = false, faces_ = false;  // faces_: broken, its pair a crack face
   BondBreak<S> brk_{};
   std::size_t steps_ = 0;
   BondStep<L> last_{};

@@ -95,7 +95,7 @@ CurveRow sample_curve(const Sim& sim, const CompressionRig<Sim>& rig, BrokenBond
   r.strain = double(rig.strain());
   r.stress = double(rig.stress());
   r.lateral_strain = double(rig.lateral_strain());
-  r.intact_bonds = sim.bonds().size();
+  r.intact_bonds = sim.bonds().intact();
   r.broken = counter.update(sim.bonds().broken);
   r.contacts = sim.active_contacts();
   r.kinetic = double(e.kinetic);
