@@ -423,6 +423,17 @@ void compressive_hardening() {
   near(env(ee + 1e-9) - env(ee), E * 1e-9, sc * 1e-9, "hardening leaves the elastic line at its slope", 1e-5);
   const double k1 = 1.2e-3, ep1 = k1 - env(k1) / E;
   near(d.state().ep_c, ep1, 1e-3, "hardening compaction is plastic");
+  // The books: all the hardening dissipation is plastic work, the integral
+  // of f dep = f (1 - f'/E) dk from the elastic limit (midpoint rule here,
+  // the law's own rectangles on its 600 steps: within 1 %).
+  double wp = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const double a = ee + (k1 - ee) * i / 1e5, c = ee + (k1 - ee) * (i + 1) / 1e5;
+    wp += env(0.5 * (a + c)) * ((c - env(c) / E) - (a - env(a) / E));
+  }
+  near(d.state().plastic_work, wp, wp, "plastic work of the hardening compaction", 1e-2);
+  near(d.dissipated(), wp, wp, "hardening dissipates by plasticity only", 1e-2);
+  check(d.state().slip_work == 0, "no slip work without shear");
   check(d.state().D_c == 0, "no damage in the hardening range", d.state().D_c, 0);
   for (const auto& r : d.ramp({-ep1}, 200))
     near(r.stress.normal, E * (r.prescribed.normal + ep1), sc, "elastic unloading from hardening");

@@ -25,6 +25,7 @@ inline CyclicDamageBond<double>::Params scale_bond(CyclicDamageBond<double>::Par
   p.tension_softening *= s;
   p.compression_softening *= s;
   p.shear_softening *= s;
+  p.residual_compaction *= s;  // (0, never fading, stays 0)
   return p;
 }
 
@@ -47,6 +48,7 @@ inline ConcreteParameters scale_ductility(ConcreteParameters p, double q) {
     b->tension_softening *= q;
     b->compression_softening *= q;
     b->shear_softening *= q;
+    b->residual_compaction *= q;
   }
   return p;
 }

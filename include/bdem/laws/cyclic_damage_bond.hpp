@@ -140,6 +140,11 @@ public:
     S kappa_s = S(0), slip = S(0);
     S gamma_p[3] = {S(0), S(0), S(0)};
     S faces = S(0);  // 1: broken, a crack face (a Scalar keeps the part padding-free)
+    // Dissipation per unit volume by mechanism, for the energy books: the
+    // work of the normal stress on the plastic strains, and of the shear
+    // stress on slip (bond and crack face); what the bond dissipates beyond
+    // them is damage. (Rectangle rule on the step's final stress.)
+    S plastic_work = S(0), slip_work = S(0);
   };
   struct State : Hot, Cold {
 
@@ -224,6 +229,37 @@ public:
   // --- the kernel -----------------------------------------------------------
 
   static BondStress<S> respond(const Params& p, State& s, BondStrain<S>& e) {
+    const S plastic0 = s.ep_t + s.ep_c, slip0 = s.slip;
+    BondStress<S> out = cohesive(p, s, e);
+    s.plastic_work += std::abs(out.normal) * (s.ep_t + s.ep_c - plastic0);
+    s.slip_work += out.shear.norm() * (s.slip - slip0);
+    return out;
+  }
+
+  static S normal_modulus(const Params& p) { return p.E_b; }
+  static S shear_modulus(const Params& p) { return p.alpha * p.E_b; }
+
+  // 1/2 k (eps - eps_p)^2 with the active branch stiffness, plus 1/2 G gamma_el^2.
+  static S stored_energy_density(const Params& p, const State& s, const BondStrain<S>& e) {
+    const S d = e.normal - (s.ep_t - s.ep_c);
+    if (s.faces != S(0)) {
+      if (d >= S(0)) return S(0);
+    } else if ((S(1) - s.D_t) * (S(1) - s.D_s) <= p.break_tolerance) {
+      return S(0);
+    }
+    const S k = d >= S(0) ? (S(1) - s.D_t) * (S(1) - s.D_c) * p.E_b
+                          : (S(1) - s.D_c) * (S(1) - (S(1) - p.w_c) * s.D_t) * p.E_b;
+    return S(0.5) * k * d * d + S(0.5) * p.alpha * p.E_b * e.shear.squaredNorm();
+  }
+
+  static S damage(const State& s) {
+    if (s.faces != S(0)) return S(1);
+    return S(1) - (S(1) - s.D_t) * (S(1) - s.D_c) * (S(1) - s.D_s);
+  }
+
+private:
+  // The bond (or its crack face) without the energy books.
+  static BondStress<S> cohesive(const Params& p, State& s, BondStrain<S>& e) {
     const S eps = e.normal;
     const S offset = s.ep_t - s.ep_c;  // the stress-free strain
     if (s.faces != S(0)) [[unlikely]]
@@ -299,28 +335,6 @@ public:
     return out;
   }
 
-  static S normal_modulus(const Params& p) { return p.E_b; }
-  static S shear_modulus(const Params& p) { return p.alpha * p.E_b; }
-
-  // 1/2 k (eps - eps_p)^2 with the active branch stiffness, plus 1/2 G gamma_el^2.
-  static S stored_energy_density(const Params& p, const State& s, const BondStrain<S>& e) {
-    const S d = e.normal - (s.ep_t - s.ep_c);
-    if (s.faces != S(0)) {
-      if (d >= S(0)) return S(0);
-    } else if ((S(1) - s.D_t) * (S(1) - s.D_s) <= p.break_tolerance) {
-      return S(0);
-    }
-    const S k = d >= S(0) ? (S(1) - s.D_t) * (S(1) - s.D_c) * p.E_b
-                          : (S(1) - s.D_c) * (S(1) - (S(1) - p.w_c) * s.D_t) * p.E_b;
-    return S(0.5) * k * d * d + S(0.5) * p.alpha * p.E_b * e.shear.squaredNorm();
-  }
-
-  static S damage(const State& s) {
-    if (s.faces != S(0)) return S(1);
-    return S(1) - (S(1) - s.D_t) * (S(1) - s.D_c) * (S(1) - s.D_s);
-  }
-
-private:
   // Compression branch (eps below the stress-free strain): the compressive
   // envelope, the plastic compaction it leaves, unilateral recovery w_c.
   static S compression(const Params& p, State& s, S eps) {

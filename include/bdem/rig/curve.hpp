@@ -6,6 +6,8 @@
 #include <bdem/rig/compression_rig.hpp>
 
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace bdem {
@@ -23,6 +25,9 @@ struct CurveRow {
   double external_work = 0, bond_stored = 0, contact_stored = 0;
   double damage_dissipated = 0, friction_dissipated = 0, damping_dissipated = 0;
   double balance_error = 0;
+  // Of damage_dissipated (all that the bonds dissipate): the work on plastic
+  // strains and on slip, where the law keeps them (bond_dissipation_split).
+  double bond_plastic_dissipated = 0, bond_slip_dissipated = 0;
 
   // Checkpoints (io/checkpoint.hpp): the rows recorded so far travel with
   // the state, at full precision (cycles.csv is recomputed from them).
@@ -31,7 +36,7 @@ struct CurveRow {
     a(step); a(time); a(segment); a(cycle); a(strain); a(stress); a(lateral_strain);
     a(intact_bonds); a(broken); a(contacts); a(kinetic); a(quasi_static); a(external_work);
     a(bond_stored); a(contact_stored); a(damage_dissipated); a(friction_dissipated);
-    a(damping_dissipated); a(balance_error);
+    a(damping_dissipated); a(balance_error); a(bond_plastic_dissipated); a(bond_slip_dissipated);
   }
 };
 
@@ -68,7 +73,8 @@ inline std::vector<std::string> curve_columns(const std::vector<std::string>& pa
       c.push_back("broken_" + pair + "_" + mode);
   for (const char* name : {"contacts", "kinetic_energy", "quasi_static", "external_work",
                            "bond_energy", "contact_energy", "damage_dissipation",
-                           "friction_dissipation", "damping_dissipation", "balance_error"})
+                           "friction_dissipation", "damping_dissipation", "balance_error",
+                           "bond_plastic_dissipation", "bond_slip_dissipation"})
     c.push_back(name);
   return c;
 }
@@ -79,9 +85,30 @@ inline std::vector<double> curve_values(const CurveRow& r) {
   for (auto n : r.broken) v.push_back(double(n));
   for (double x : {double(r.contacts), r.kinetic, r.quasi_static, r.external_work, r.bond_stored,
                    r.contact_stored, r.damage_dissipated, r.friction_dissipated,
-                   r.damping_dissipated, r.balance_error})
+                   r.damping_dissipated, r.balance_error, r.bond_plastic_dissipated,
+                   r.bond_slip_dissipated})
     v.push_back(x);
   return v;
+}
+
+// The bonds' dissipation on plastic strains and on slip [J], for a law whose
+// state books them per unit volume (CyclicDamageBond); zeros otherwise.
+// Rows still in the store only: a bond removed at breakage takes its share
+// with it (with crack faces, none is removed).
+template <class Sim>
+std::pair<double, double> bond_dissipation_split(const Sim& sim) {
+  using State = typename Sim::Bonds::LawState;
+  double plastic = 0, slip = 0;
+  if constexpr (requires(const State& s) { s.plastic_work; s.slip_work; }) {
+    const auto& B = sim.bonds();
+    for (std::size_t b = 0; b < B.size(); ++b) {
+      const State s = B.state[b];
+      const double volume = double(B.area[b] * B.length0[b]);
+      plastic += volume * double(s.plastic_work);
+      slip += volume * double(s.slip_work);
+    }
+  }
+  return {plastic, slip};
 }
 
 template <class Sim>
@@ -108,6 +135,7 @@ CurveRow sample_curve(const Sim& sim, const CompressionRig<Sim>& rig, BrokenBond
   r.friction_dissipated = double(e.friction_dissipated);
   r.damping_dissipated = double(e.damping_dissipated);
   r.balance_error = double(e.balance_error());
+  std::tie(r.bond_plastic_dissipated, r.bond_slip_dissipated) = bond_dissipation_split(sim);
   return r;
 }
 
