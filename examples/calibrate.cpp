@@ -82,10 +82,10 @@ int run(int argc, char** argv) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
 #endif
   driver::RunConfig cfg;
-  cfg.protocol = bdem::Protocol::monotonic(2.2 * opt.targets.eps_c);
+  cfg.protocol = bdem::Protocol::monotonic(3.3 * opt.targets.eps_c);
   driver::read_config(opt.config, cfg);
-  // Each run goes past 2 eps_c of the target, where the branch is judged.
-  cfg.protocol = bdem::Protocol::monotonic(2.2 * opt.targets.eps_c);
+  // Each run goes past 3 eps_c of the target, where the branch is judged.
+  cfg.protocol = bdem::Protocol::monotonic(3.3 * opt.targets.eps_c);
   cfg.eps_c = opt.targets.eps_c;
   cfg.vtk = false;
   const driver::fs::path out = opt.out;
@@ -113,10 +113,10 @@ int run(int argc, char** argv) {
   };
   auto on_run = [](const bdem::CalibrationRun& r) {
     std::printf("  -> E %.3f GPa (%+.1f %%), f_c %.2f MPa (%+.1f %%), eps_c %.3e (%+.1f %%), "
-                "sigma(1.5 eps_c) %+.1f %%, sigma(2 eps_c) %+.1f %%, nu %.3f, %.0f s\n",
+                "nu %.3f (alpha %.4g); sigma at 1.5/2/2.5/3 eps_c %+.1f/%+.1f/%+.1f/%+.1f %%, %.0f s\n",
                 r.response.E / 1e9, 100 * r.error_E, r.response.f_c / 1e6, 100 * r.error_f_c,
-                r.response.eps_c, 100 * r.error_eps_c, 100 * r.error_1_5, 100 * r.error_2,
-                r.response.nu, r.seconds);
+                r.response.eps_c, 100 * r.error_eps_c, r.response.nu, r.params.mortar.alpha,
+                100 * r.error_1_5, 100 * r.error_2, 100 * r.error_2_5, 100 * r.error_3, r.seconds);
   };
   std::signal(SIGINT, driver::on_signal);
   const auto report = bdem::calibrate(cfg.model, settings, run_monotonic, on_run);
@@ -135,7 +135,9 @@ int run(int argc, char** argv) {
   j["targets"] = {{"E", opt.targets.E}, {"nu", opt.targets.nu}, {"f_c", opt.targets.f_c},
                   {"eps_c", opt.targets.eps_c},
                   {"stress_at_1.5_eps_c", opt.targets.stress(1.5 * opt.targets.eps_c)},
-                  {"stress_at_2_eps_c", opt.targets.stress(2 * opt.targets.eps_c)}};
+                  {"stress_at_2_eps_c", opt.targets.stress(2 * opt.targets.eps_c)},
+                  {"stress_at_2.5_eps_c", opt.targets.stress(2.5 * opt.targets.eps_c)},
+                  {"stress_at_3_eps_c", opt.targets.stress(3 * opt.targets.eps_c)}};
   j["converged"] = report.converged;
   j["best_run"] = report.best + 1;
   double total = 0;
@@ -145,10 +147,14 @@ int run(int argc, char** argv) {
     j["runs"].push_back({{"run", k + 1}, {"curve", "run" + std::to_string(k + 1) + "_curve.csv"},
                          {"E", r.response.E}, {"nu", r.response.nu}, {"f_c", r.response.f_c},
                          {"eps_c", r.response.eps_c}, {"stress_at_1.5_eps_c", r.response.stress_1_5},
-                         {"stress_at_2_eps_c", r.response.stress_2}, {"error_E", r.error_E},
+                         {"stress_at_2_eps_c", r.response.stress_2},
+                         {"stress_at_2.5_eps_c", r.response.stress_2_5},
+                         {"stress_at_3_eps_c", r.response.stress_3}, {"error_E", r.error_E},
                          {"error_f_c", r.error_f_c}, {"error_eps_c", r.error_eps_c},
-                         {"error_1.5", r.error_1_5}, {"error_2", r.error_2},
-                         {"shape_factor_q", r.q}, {"seconds", r.seconds}});
+                         {"error_nu", r.error_nu}, {"error_1.5", r.error_1_5}, {"error_2", r.error_2},
+                         {"error_2.5", r.error_2_5}, {"error_3", r.error_3},
+                         {"alpha", r.params.mortar.alpha}, {"shape_factor_q", r.q},
+                         {"seconds", r.seconds}});
   }
   j["total_seconds"] = total;
   std::ofstream(out / "calibration_report.json") << j.dump(2) << '\n';
@@ -156,14 +162,15 @@ int run(int argc, char** argv) {
               "  E     %.3f GPa  target %.3f  error %+.1f %%\n"
               "  f_c   %.2f MPa  target %.2f  error %+.1f %%\n"
               "  eps_c %.3e      target %.3e error %+.1f %%\n"
-              "  sigma(1.5 eps_c) error %+.1f %%, sigma(2 eps_c) error %+.1f %% (target curve)\n"
-              "  nu    %.3f      target %.3f (not fitted)\n"
+              "  nu    %.3f      target %.3f (fitted through alpha = %.4g)\n"
+              "  sigma at 1.5, 2, 2.5, 3 eps_c: errors %+.1f, %+.1f, %+.1f, %+.1f %% (target curve)\n"
               "wrote %s/calibrated.json and calibration_report.json\n",
               report.converged ? "converged" : "did NOT converge", report.runs.size(), total,
               report.best + 1, best.response.E / 1e9, opt.targets.E / 1e9, 100 * best.error_E,
               best.response.f_c / 1e6, opt.targets.f_c / 1e6, 100 * best.error_f_c,
-              best.response.eps_c, opt.targets.eps_c, 100 * best.error_eps_c, 100 * best.error_1_5,
-              100 * best.error_2, best.response.nu, opt.targets.nu, out.c_str());
+              best.response.eps_c, opt.targets.eps_c, 100 * best.error_eps_c, best.response.nu,
+              opt.targets.nu, best.params.mortar.alpha, 100 * best.error_1_5, 100 * best.error_2,
+              100 * best.error_2_5, 100 * best.error_3, out.c_str());
   return report.converged ? 0 : 1;
 }
 

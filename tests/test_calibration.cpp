@@ -12,6 +12,58 @@
 
 using namespace bdem;
 
+// The Poisson step on a model response in closed form (fast, noise-free),
+// built to obey the scalings exactly: E = E_b (1 + alpha) / 2, f_c =
+// sigma_c / 2, eps_c = f_c / (0.6 E) (sigma_c / sigma_t / 4)^-0.3 (the
+// shape ratio grows with the compressive strength factor), nu = 0.16 -
+// 0.04 ln(alpha / 0.3). From alpha 0.3 the fit must reach nu 0.2 +- 0.02
+// (alpha near 0.11) and still put E, f_c and eps_c on target.
+void poisson_fit() {
+  ConcreteParameters start = fixtures::small_sample_concrete();
+  start.mortar.alpha = start.itz.alpha = 0.3;
+  auto response = [](const ConcreteParameters& p) {
+    const double a = p.mortar.alpha;
+    const double E = p.mortar.E_b * (1 + a) / 2, f_c = 0.5 * p.mortar.sigma_c;
+    const double eps_c = f_c / (0.6 * E) * std::pow(p.mortar.sigma_c / p.mortar.sigma_t / 4, -0.3);
+    const double nu = 0.16 - 0.04 * std::log(a / 0.3);
+    std::vector<CurveRow> rows;
+    for (int k = 0; k <= 400; ++k) {  // a Popovics curve with these E, f_c, eps_c
+      CurveRow r;
+      r.strain = 4 * eps_c * k / 400.0;
+      const double x = r.strain / eps_c, n = E / (E - f_c / eps_c);
+      r.stress = f_c * n * x / (n - 1 + std::pow(x, n));
+      r.lateral_strain = nu * r.strain;
+      rows.push_back(r);
+    }
+    return rows;
+  };
+  CalibrationSettings settings;
+  settings.targets.E = 30e9;
+  settings.targets.f_c = 40e6;
+  settings.targets.nu = 0.2;
+  settings.targets.eps_c = 0.0022;
+  settings.max_runs = 10;
+  std::vector<double> alphas;
+  const auto report = calibrate(start, settings, response, [&](const CalibrationRun& r) {
+    alphas.push_back(r.params.mortar.alpha);
+    std::printf("  model run: E %+.2f %%, f_c %+.2f %%, eps_c %+.2f %%, nu %+.4f (alpha %.4g)\n",
+                100 * r.error_E, 100 * r.error_f_c, 100 * r.error_eps_c, r.error_nu,
+                r.params.mortar.alpha);
+  });
+  CHECK(report.converged);
+  const auto& best = report.result();
+  CHECK(std::abs(best.error_nu) <= 0.02);
+  CHECK(std::abs(best.error_E) <= 0.05 && std::abs(best.error_f_c) <= 0.05 &&
+        std::abs(best.error_eps_c) <= 0.05);
+  CHECK(best.params.itz.alpha == best.params.mortar.alpha);
+  CHECK(best.params.mortar.alpha < 0.15 && best.params.mortar.alpha > 0.07);
+  // Without the Poisson fit alpha stays and nu stays off target.
+  settings.fit_nu = false;
+  const auto plain = calibrate(start, settings, response);
+  CHECK(plain.result().params.mortar.alpha == 0.3);
+  CHECK(std::abs(plain.result().error_nu) > 0.03);
+}
+
 int main() {
   const auto packing = fixtures::small_concrete_packing(0.02, 0.04, 4e-3, 6e-3, 0.55);
   std::printf("sample: %zu particles\n", packing.size());
@@ -38,16 +90,18 @@ int main() {
   settings.targets.E = truth_response.E;
   settings.targets.f_c = truth_response.f_c;
   settings.targets.eps_c = truth_response.eps_c;
-  settings.targets.nu = 0.2;
-  settings.max_runs = 6;
-  std::printf("targets (truth run): E %.4g GPa, f_c %.4g MPa, eps_c %.4g\n", truth_response.E / 1e9,
-              truth_response.f_c / 1e6, truth_response.eps_c);
+  settings.targets.nu = truth_response.nu;
+  settings.max_runs = 8;
+  std::printf("targets (truth run): E %.4g GPa, f_c %.4g MPa, eps_c %.4g, nu %.4f (alpha %.3g, start %.3g)\n",
+              truth_response.E / 1e9, truth_response.f_c / 1e6, truth_response.eps_c,
+              truth_response.nu, truth.mortar.alpha, start.mortar.alpha);
   CHECK(std::isfinite(truth_response.E) && truth_response.f_c > 0 && truth_response.eps_c > 0);
   final_strain = 2.2 * truth_response.eps_c;
   curves.clear();
   const auto report = calibrate(start, settings, run_monotonic, [](const CalibrationRun& r) {
-    std::printf("  run: E %+.2f %%, f_c %+.2f %%, eps_c %+.2f %%, q %.3g, %.1f s\n", 100 * r.error_E,
-                100 * r.error_f_c, 100 * r.error_eps_c, r.q, r.seconds);
+    std::printf("  run: E %+.2f %%, f_c %+.2f %%, eps_c %+.2f %%, nu %+.4f (alpha %.3g), q %.3g, %.1f s\n",
+                100 * r.error_E, 100 * r.error_f_c, 100 * r.error_eps_c, r.error_nu,
+                r.params.mortar.alpha, r.q, r.seconds);
   });
   std::printf("converged %d after %zu runs (best %zu)\n", report.converged, report.runs.size(), report.best + 1);
   CHECK(report.converged);
@@ -55,6 +109,8 @@ int main() {
   CHECK(std::abs(best.error_E) <= 0.05);
   CHECK(std::abs(best.error_f_c) <= 0.05);
   CHECK(std::abs(best.error_eps_c) <= 0.05);
+  CHECK(std::abs(best.error_nu) <= 0.02);  // (the truth's alpha: no Poisson step needed)
+  CHECK(std::isfinite(truth_response.nu) && truth_response.nu > 0);
   // Honest report: each run's numbers are those of its own curve.
   CHECK(curves.size() == report.runs.size());
   for (std::size_t k = 0; k < report.runs.size() && k < curves.size(); ++k) {
@@ -68,5 +124,6 @@ int main() {
   const auto check_rows = run_monotonic(best.params);
   const auto rerun = monotonic_response(check_rows);
   CHECK_REL(rerun.f_c, best.response.f_c, 1e-9);
+  poisson_fit();
   return check::report("calibration");
 }

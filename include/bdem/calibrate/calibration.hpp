@@ -7,9 +7,12 @@
 //      is the shape ratio f_c / (E eps_c); a shape parameter q (default:
 //      the bonds' compressive strength factor) is fitted to it by a secant
 //      iteration on log q, each trial followed by the scalings.
-//   3. Stop when E, f_c and eps_c are within their tolerances (and report
-//      the descending branch at 1.5 and 2 eps_c against the target curve),
-//      or after max_runs.
+//   3. Poisson's ratio (fit_nu), before the shape: while nu is out of its
+//      tolerance, a run changes only the bonds' alpha = G_b/E_b (a secant on
+//      log alpha: nu falls as alpha grows) and the scalings.
+//   4. Stop when E, f_c, eps_c (and nu) are within their tolerances (and
+//      report the descending branch at 1.5, 2, 2.5 and 3 eps_c against the
+//      target curve), or after max_runs.
 // The run itself is a callback (a monotonic compression of the sample),
 // so the same loop calibrates any packing and any rig settings.
 #include <bdem/calibrate/scaling.hpp>
@@ -29,6 +32,9 @@ struct CalibrationSettings {
   int max_runs = 6;
   ShapeParameter shape = ShapeParameter::compressive_strength;
   double q_min = 0.05, q_max = 20;  // bounds of the shape factor
+  bool fit_nu = true;               // fit Poisson's ratio through alpha
+  double nu_tolerance = 0.02;       // absolute
+  double alpha_min = 0.01, alpha_max = 1.0;
 
   void validate() const {
     targets.validate();
@@ -36,6 +42,9 @@ struct CalibrationSettings {
     require_positive(branch_tolerance, "calibration branch_tolerance");
     require(max_runs >= 1, "calibration max_runs", max_runs, "must be >= 1");
     require(q_min > 0 && q_max > q_min, "calibration q range", q_max, "needs 0 < q_min < q_max");
+    require_positive(nu_tolerance, "calibration nu_tolerance");
+    require(alpha_min > 0 && alpha_max > alpha_min, "calibration alpha range", alpha_max,
+            "needs 0 < alpha_min < alpha_max");
   }
 };
 
@@ -46,6 +55,8 @@ struct CalibrationRun {
   double seconds = 0;
   // Relative errors against the targets (response / target - 1).
   double error_E = NAN, error_f_c = NAN, error_eps_c = NAN, error_1_5 = NAN, error_2 = NAN;
+  double error_2_5 = NAN, error_3 = NAN;
+  double error_nu = NAN;            // absolute: nu - target
 };
 
 struct CalibrationReport {
@@ -66,11 +77,23 @@ inline void score_run(CalibrationRun& run, const MonotonicTargets& t) {
   // target curve at the same multiples, relative to the target stress there.
   run.error_1_5 = r.stress_1_5 / t.stress(1.5 * t.eps_c) - 1;
   run.error_2 = r.stress_2 / t.stress(2.0 * t.eps_c) - 1;
+  run.error_2_5 = r.stress_2_5 / t.stress(2.5 * t.eps_c) - 1;
+  run.error_3 = r.stress_3 / t.stress(3.0 * t.eps_c) - 1;
+  run.error_nu = r.nu - t.nu;
 }
 
 inline bool within(const CalibrationRun& r, const CalibrationSettings& s) {
   return std::abs(r.error_E) <= s.tolerance && std::abs(r.error_f_c) <= s.tolerance &&
-         std::abs(r.error_eps_c) <= s.tolerance;
+         std::abs(r.error_eps_c) <= s.tolerance &&
+         (!s.fit_nu || std::abs(r.error_nu) <= s.nu_tolerance);
+}
+
+// alpha = G_b/E_b of every bond x f.
+inline ConcreteParameters scale_alpha(ConcreteParameters p, double f) {
+  require_positive(f, "alpha factor");
+  p.mortar.alpha *= f;
+  p.itz.alpha *= f;
+  return p;
 }
 
 // `run_monotonic(params)` returns the curve rows of one monotonic test.
@@ -86,6 +109,10 @@ inline CalibrationReport calibrate(
   double q = 1;  // ductility factor relative to the start
   // (log q, log shape) of earlier runs for the secant.
   std::vector<std::pair<double, double>> shape_history;
+  // (log alpha, nu) of earlier runs for the Poisson secant; the first step
+  // from d nu / d log alpha measured on the default sample (docs/RESULTS.md).
+  std::vector<std::pair<double, double>> nu_history;
+  constexpr double nu_sensitivity = -0.04;
   ConcreteParameters params = start;
   for (int k = 0; k < settings.max_runs; ++k) {
     CalibrationRun run;
@@ -102,14 +129,35 @@ inline CalibrationReport calibrate(
     if (!(std::isfinite(r.E) && r.E > 0 && std::isfinite(r.f_c) && r.eps_c > 0))
       throw Error(detail::concat("calibration run ", k + 1,
                                  ": no usable monotonic response (E, f_c or eps_c missing)"));
-    auto err = [](const CalibrationRun& x) {
-      return std::abs(x.error_E) + std::abs(x.error_f_c) + std::abs(x.error_eps_c);
+    auto err = [&](const CalibrationRun& x) {
+      return std::abs(x.error_E) + std::abs(x.error_f_c) + std::abs(x.error_eps_c) +
+             (settings.fit_nu ? std::abs(x.error_nu) / t.nu : 0.0);
     };
     if (err(run) < err(report.runs[report.best])) report.best = report.runs.size() - 1;
     if (within(run, settings)) {
       report.best = report.runs.size() - 1;
       report.converged = true;
       break;
+    }
+    const double k_stress = t.E / r.E, s_strain = t.eps_c / r.eps_c;
+    // Poisson first (alpha only, a secant on log alpha; alpha also softens
+    // E, which the scalings take back), then the shape with alpha fixed:
+    // a shape secant across runs of different alpha would mix the two.
+    if (settings.fit_nu && std::isfinite(r.nu) && std::abs(run.error_nu) > settings.nu_tolerance) {
+      const double log_alpha = std::log(params.mortar.alpha);
+      nu_history.push_back({log_alpha, r.nu});
+      double slope = nu_sensitivity;
+      const std::size_t n = nu_history.size();
+      if (n >= 2 && nu_history[n - 1].first != nu_history[n - 2].first) {
+        const double s = (nu_history[n - 1].second - nu_history[n - 2].second) /
+                         (nu_history[n - 1].first - nu_history[n - 2].first);
+        if (s < 0.1 * nu_sensitivity) slope = s;  // (keep the known direction)
+      }
+      const double next = std::clamp(log_alpha + (t.nu - r.nu) / slope, std::log(settings.alpha_min),
+                                     std::log(settings.alpha_max));
+      params = scale_concrete(scale_alpha(params, std::exp(next - log_alpha)), k_stress, s_strain);
+      shape_history.clear();
+      continue;
     }
     // Shape: secant on log q once two values of q were run, else a first
     // step from the expected sensitivity.
@@ -129,7 +177,6 @@ inline CalibrationReport calibrate(
     }
     // New shape factor, then the exact scalings measured on this run (they
     // leave the shape unchanged; the next run measures what q did).
-    const double k_stress = t.E / r.E, s_strain = t.eps_c / r.eps_c;
     params = scale_concrete(scale_shape(params, settings.shape, std::exp(log_q) / q), k_stress, s_strain);
     q = std::exp(log_q);
   }

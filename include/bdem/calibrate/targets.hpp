@@ -40,10 +40,10 @@ struct MonotonicTargets {
 
 // What a monotonic curve shows: E and nu fitted between 10 % and 40 % of
 // the peak on the first loading, f_c and eps_c at the peak, the stresses at
-// 1.5 and 2 eps_c on the descending branch (NAN if not reached).
+// 1.5, 2, 2.5 and 3 eps_c on the descending branch (NAN if not reached).
 struct MonotonicResponse {
   double E = NAN, nu = NAN, f_c = NAN, eps_c = NAN;
-  double stress_1_5 = NAN, stress_2 = NAN;
+  double stress_1_5 = NAN, stress_2 = NAN, stress_2_5 = NAN, stress_3 = NAN;
 };
 
 // Stress at `strain` on the first passage (linear interpolation), NAN if never reached.
@@ -85,6 +85,8 @@ inline MonotonicResponse monotonic_response(const std::vector<CurveRow>& rows) {
   if (m.eps_c > 0) {
     m.stress_1_5 = stress_at_strain(rows, 1.5 * m.eps_c);
     m.stress_2 = stress_at_strain(rows, 2.0 * m.eps_c);
+    m.stress_2_5 = stress_at_strain(rows, 2.5 * m.eps_c);
+    m.stress_3 = stress_at_strain(rows, 3.0 * m.eps_c);
   }
   return m;
 }
