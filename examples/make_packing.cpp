@@ -50,6 +50,7 @@ struct Options {
   std::string grading_file;
   double gamma = 0.3, lambda_b = 1.0;  // Eq. 1; the concrete model's default (concrete.hpp)
   bool bond = true;
+  double profile = 0;  // > 0: print the solid fraction along z in slabs of about this height
 };
 
 void usage() {
@@ -77,6 +78,8 @@ void usage() {
       "  --gamma G                  Eq. 1 interaction range for the bond statistics (0.3)\n"
       "  --lambda-b L               bond radius / smaller radius (1)\n"
       "  --no-bonds                 skip bonding (statistics without bonds)\n"
+      "  --profile W                print the solid fraction along z in slabs of about W\n"
+      "  --end-layer-coverage C     share of each end face covered by the mortar placed on it (0.7)\n"
       "  --placement-fraction F --growth-rate G --growth-overlap O --relaxation-step B\n"
       "  --relaxation-momentum M --verlet-skin K --max-iterations N --stall-iterations N\n"
       "                             densification knobs (docs/PACKING.md)\n");
@@ -193,10 +196,15 @@ void apply(Options& o, const std::string& name, const std::vector<std::string>& 
   else if (name == "seed") s.seed = to_count(name, one());
   else if (name == "gamma") o.gamma = num();
   else if (name == "lambda-b") o.lambda_b = num();
+  else if (name == "profile") {
+    o.profile = num();
+    if (!(o.profile > 0)) throw bdem::Error("option --profile: expected a slab height > 0 (m)");
+  }
   else if (name == "no-bonds") {
     if (!values.empty()) throw bdem::Error("option --no-bonds takes no value");
     o.bond = false;
   } else if (name == "placement-fraction") d.placement_fraction = num();
+  else if (name == "end-layer-coverage") d.end_layer_coverage = num();
   else if (name == "growth-rate") d.growth_rate = num();
   else if (name == "growth-overlap") d.growth_overlap = num();
   else if (name == "relaxation-step") d.step = num();
@@ -301,14 +309,26 @@ int run(int argc, char** argv) {
               o.settings.grading.min_size() * 1e3, o.settings.grading.max_size() * 1e3,
               o.settings.grading.size(), o.settings.mortar.r_min * 1e3, o.settings.mortar.r_max * 1e3);
   bdem::print_packing_statistics(std::cout, stats);
+  if (o.profile > 0) {
+    const auto profile = bdem::axial_solid_fraction_profile(packing, o.profile);
+    bdem::print_axial_profile(std::cout, profile, packing.phase_names);
+    const double width = profile.front().z_high - profile.front().z_low;
+    const double interior = bdem::interior_solid_fraction(profile, 4 * width);
+    std::printf("  interior (beyond %.3g mm of the ends) %.4f; end slabs %.4f and %.4f (%.3f and %.3f "
+                "of the interior)\n",
+                4e3 * width, interior, profile.front().solid_fraction, profile.back().solid_fraction,
+                profile.front().solid_fraction / interior, profile.back().solid_fraction / interior);
+  }
   if (o.bond)
     std::printf("bonding: Eq. 1 with gamma %.3g, lambda_b %.3g (MM: mortar-mortar, ITZ: "
                 "aggregate-mortar; aggregate-aggregate never bonded)\n",
                 o.gamma, o.lambda_b);
   const double gen = std::chrono::duration<double>(t1 - t0).count();
-  std::printf("densification: placement at %.3f of the final radii (%zu attempts), %zu relaxation "
-              "iterations, %zu neighbour-list builds\n",
-              report.placement_scale, report.placement_attempts, report.iterations, report.list_builds);
+  std::printf("densification: placement at %.3f of the final radii (%zu attempts; end layers: %zu "
+              "mortar particles on each end face, %zu without room there placed inside), %zu "
+              "relaxation iterations, %zu neighbour-list builds\n",
+              report.placement_scale, report.placement_attempts, report.end_layer,
+              report.end_layer_in_volume, report.iterations, report.list_builds);
   std::printf("time: generation %.3f s, writing %.3f s, bonding %.3f s (%d thread(s))\n", gen,
               std::chrono::duration<double>(t2 - t1).count(), bond_seconds, threads);
   std::printf("wrote %s (%zu particles)\n", o.out.c_str(), packing.size());

@@ -52,6 +52,9 @@ inline bdem::Packing<double> small_concrete_packing(double diameter, double heig
   ps.mortar = {1.0e-3, 1.4e-3};
   ps.seed = 3;
   ps.solid_fraction = solid_fraction;
+  // The samples the engine tests were written on: without the end layers
+  // (generator.hpp), whose loose end layers test_end_caps needs.
+  ps.densify.end_layer_coverage = 0;
   return bdem::generate_packing(ps);
 }
 

@@ -86,6 +86,27 @@ public:
       if (clearance(x) >= margin) return x;
     }
   }
+
+  // Uniform point on the plane at `margin` from the lower (top = false) or
+  // upper end face z = lower().z() / upper().z(), at least `margin` from the
+  // side walls: the centre of a sphere of radius `margin` resting on that
+  // face. Every domain here is a prism along z (the end faces are flat and
+  // the cross-section is the same at every height).
+  Vec3<S> random_point_on_end(PackingRandom& rng, S margin, bool top) const {
+    require(S(2) * margin < inscribed_diameter(), "domain sampling margin", margin,
+            detail::concat("must be below half the inscribed diameter (", inscribed_diameter(),
+                           ")"));
+    const Vec3<S> lo = (lower().array() + margin).matrix();
+    const Vec3<S> hi = (upper().array() - margin).matrix();
+    const S mid = (lower()[2] + upper()[2]) / 2;
+    for (;;) {
+      Vec3<S> x(rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1]), mid);
+      if (clearance(x) >= margin) {
+        x[2] = top ? hi[2] : lo[2];
+        return x;
+      }
+    }
+  }
 };
 
 template <class S = double>

@@ -10,7 +10,10 @@
 //     default), and the particles are placed largest first at uniform
 //     random points inside the domain, a point being rejected if the sphere
 //     overlaps one already placed (random sequential addition on a
-//     multi-level cell grid).
+//     multi-level cell grid). The mortar particles of the end layers
+//     (end_layer_coverage) are placed right after the aggregates, resting
+//     on the flat end faces: random points of the face, the centre at the
+//     particle's radius from it.
 //  3. Densification: radius growth with frictionless relaxation. The common
 //     factor grows from s0 to 1 while the overlaps stay small; every
 //     iteration moves each particle by its mass-weighted overlaps with its
@@ -53,6 +56,11 @@ namespace bdem {
 template <class S = double>
 struct DensificationSettings {
   S placement_fraction = S(0.30);  // solid fraction at which particles are placed
+  // Share of each flat end face (z = 0 and z = H) covered, at final size,
+  // by the cross-sections (pi R^2) of the mortar particles placed resting
+  // on it (step 2 of the file comment); 0: none (the generator before
+  // them, whose end slabs were 0.69-0.76 as dense as the interior).
+  S end_layer_coverage = S(0.7);
   S growth_rate = S(2e-3);         // relative radius growth per iteration
   S growth_overlap = S(0.1);      // grow only while max overlap / smaller radius < this
   S step = S(0.3);                 // fraction of the mass-weighted overlap moved per iteration
@@ -74,6 +82,11 @@ struct DensificationSettings {
                 placement_fraction <= S(0.35),
             "densify placement_fraction", placement_fraction,
             "must lie in (0, 0.35] (random sequential placement jams near 0.38)");
+    require(std::isfinite(end_layer_coverage) && end_layer_coverage >= S(0) &&
+                end_layer_coverage <= S(0.8),
+            "densify end_layer_coverage", end_layer_coverage,
+            "must lie in [0, 0.8] (0: no end layers; past about 0.6 the end slabs gain "
+            "nothing, docs/PACKING.md)");
     require(std::isfinite(growth_rate) && growth_rate > S(0) && growth_rate <= S(0.05),
             "densify growth_rate", growth_rate, "must lie in (0, 0.05]");
     require(std::isfinite(growth_overlap) && growth_overlap > S(0) && growth_overlap < S(0.5),
@@ -168,6 +181,8 @@ struct PackingReport {
   std::size_t iterations = 0;  // relaxation iterations
   std::size_t list_builds = 0;
   S final_max_overlap = S(0);  // max overlap / smaller radius at the overshoot radii
+  std::size_t end_layer = 0;   // mortar particles of each end layer
+  std::size_t end_layer_in_volume = 0;  // of both, placed in the volume (no room on the face)
 };
 
 namespace detail {
@@ -202,6 +217,7 @@ std::vector<std::pair<std::string, std::string>> packing_settings_to_header(
       {"mortar_radius_min", format_number(double(s.mortar.r_min))},
       {"mortar_radius_max", format_number(double(s.mortar.r_max))},
       {"placement_fraction", format_number(double(d.placement_fraction))},
+      {"end_layer_coverage", format_number(double(d.end_layer_coverage))},
       {"growth_rate", format_number(double(d.growth_rate))},
       {"growth_overlap", format_number(double(d.growth_overlap))},
       {"relaxation_step", format_number(double(d.step))},
@@ -247,6 +263,8 @@ PackingSettings<S> packing_settings_from_header(const Packing<S>& p) {
   s.mortar = {number("mortar_radius_min"), number("mortar_radius_max")};
   auto& d = s.densify;
   d.placement_fraction = number("placement_fraction");
+  // Packings written before the end layers have none.
+  d.end_layer_coverage = p.setting("end_layer_coverage") ? number("end_layer_coverage") : S(0);
   d.growth_rate = number("growth_rate");
   d.growth_overlap = number("growth_overlap");
   d.step = number("relaxation_step");
@@ -306,21 +324,61 @@ Packing<S> generate_packing(const PackingSettings<S>& settings, PackingReport<S>
   const S s0 = std::min(S(1), std::cbrt(ds.placement_fraction / fraction));
   std::vector<S> placed_radius(n);
   for (std::size_t i = 0; i < n; ++i) placed_radius[i] = s0 * radius[i];
+  // End layers: mortar particles resting on the flat end faces. Uniform
+  // placement puts no centre within a radius of a wall, and the
+  // relaxation of an unjammed packing presses nothing onto it, which left
+  // the end slabs of the default sample (2.5 mm) 0.69-0.76 as dense as the
+  // interior: a weak layer under each platen. Per face, enough mortar
+  // particles for their cross-sections (pi R^2) to cover end_layer_coverage
+  // of it, taken at even steps through the (descending) mortar sizes, so
+  // that they have the mortar's size distribution, alternately for the
+  // lower and the upper face, are placed on the face (centre at the placed
+  // radius from it) right after the aggregates; the relaxation then treats
+  // them as any other. All other particles are placed in the volume as
+  // before. Sizes and count are those drawn: the layers take mortar from
+  // the interior, they add none.
+  std::vector<std::int8_t> end_face(n, -1);  // -1: volume, 0: lower face, 1: upper face
+  std::size_t end_layer = 0;                 // particles per face
+  if (ds.end_layer_coverage > S(0) && !mortar.empty()) {
+    const S face_area = volume / (domain->upper()[2] - domain->lower()[2]);
+    S cross_sections = S(0);
+    for (S r : mortar) cross_sections += pi<S> * r * r;
+    const S mean_cross_section = cross_sections / S(mortar.size());
+    end_layer = std::min(mortar.size() / 4,
+                         std::size_t(std::llround(double(ds.end_layer_coverage * face_area /
+                                                         mean_cross_section))));
+    const std::size_t m = mortar.size(), chosen = 2 * end_layer;
+    for (std::size_t j = 0; j < chosen; ++j)
+      end_face[diameters.size() + (2 * j + 1) * m / (2 * chosen)] = std::int8_t(j % 2);
+  }
+  // Placement order: the aggregates, the end layers, the rest of the
+  // mortar, each largest first (the end layers right after the aggregates,
+  // while the faces are free of mortar).
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_partition(order.begin() + std::ptrdiff_t(diameters.size()), order.end(),
+                        [&](std::size_t i) { return end_face[i] >= 0; });
   Vec3Column<S> x(n);
-  std::size_t attempts_total = 0;
+  std::size_t attempts_total = 0, end_layer_in_volume = 0;
   {
     InsertionGrid<S> grid(domain->lower(), domain->upper(), placed_radius);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const std::size_t i : order) {
       bool ok = false;
-      for (std::size_t a = 0; a < ds.placement_attempts; ++a) {
-        ++attempts_total;
-        const Vec3<S> p = domain->random_point(place, placed_radius[i]);
-        if (!grid.overlaps(p, placed_radius[i])) {
-          x[i] = p;
-          grid.insert(Index(i), p);
-          ok = true;
-          break;
+      // An end layer particle that finds no room on its face (a face
+      // crowded by aggregates) goes into the volume.
+      for (int on_face = end_face[i] >= 0; !ok && on_face >= 0; --on_face) {
+        for (std::size_t a = 0; a < ds.placement_attempts; ++a) {
+          ++attempts_total;
+          const Vec3<S> p = on_face ? domain->random_point_on_end(place, placed_radius[i], end_face[i] == 1)
+                                    : domain->random_point(place, placed_radius[i]);
+          if (!grid.overlaps(p, placed_radius[i])) {
+            x[i] = p;
+            grid.insert(Index(i), p);
+            ok = true;
+            break;
+          }
         }
+        if (!ok && on_face) ++end_layer_in_volume;
       }
       if (!ok)
         throw Error(detail::concat(
@@ -491,6 +549,8 @@ Packing<S> generate_packing(const PackingSettings<S>& settings, PackingReport<S>
     report->aggregates = diameters.size();
     report->mortar = mortar.size();
     report->placement_scale = s0;
+    report->end_layer = end_layer;
+    report->end_layer_in_volume = end_layer_in_volume;
     report->placement_attempts = attempts_total;
     report->iterations = iteration;
     report->list_builds = builds;

@@ -160,6 +160,102 @@ PackingStatistics<S> packing_statistics(const Packing<S>& packing,
   return st;
 }
 
+// Solid fraction along the domain's z axis (the cylinder's axis, the
+// prism's length_z): the domain cut into `slices` slabs of equal height
+// (or slabs of about `slice_width` when slices is 0), each slab's share of
+// every sphere's volume (exact: sphere segments between two planes) over
+// the slab's volume, in total and per phase. The end slabs show the wall
+// effect of the flat end faces (docs/PACKING.md).
+template <class S = double>
+struct AxialSlice {
+  S z_low = S(0), z_high = S(0);
+  S solid_fraction = S(0);
+  std::vector<S> phase_fraction;  // per packing phase
+};
+
+// Volume of the part of a sphere (centre height c, radius r) between the
+// planes z = a and z = b (a <= b).
+template <class S>
+S sphere_slab_volume(S c, S r, S a, S b) {
+  const S lo = std::max(a, c - r) - c, hi = std::min(b, c + r) - c;
+  if (!(hi > lo)) return S(0);
+  auto primitive = [r](S t) { return r * r * t - t * t * t / S(3); };
+  return pi<S> * (primitive(hi) - primitive(lo));
+}
+
+template <class S>
+std::vector<AxialSlice<S>> axial_solid_fraction_profile(const Packing<S>& packing,
+                                                        std::type_identity_t<S> slice_width,
+                                                        std::size_t slices = 0) {
+  const auto domain = make_domain(packing.domain);
+  const S z0 = domain->lower()[2], z1 = domain->upper()[2], height = z1 - z0;
+  if (slices == 0) {
+    require_positive(slice_width, "profile slice width");
+    slices = std::max<std::size_t>(1, std::size_t(std::llround(double(height / slice_width))));
+  }
+  const S width = height / S(slices);
+  // Both domains are extruded along z: slab volume = domain volume / height x width.
+  const S slab_volume = domain->volume() / height * width;
+  std::vector<AxialSlice<S>> out(slices);
+  for (std::size_t k = 0; k < slices; ++k) {
+    out[k].z_low = z0 + S(k) * width;
+    out[k].z_high = k + 1 == slices ? z1 : z0 + S(k + 1) * width;
+    out[k].phase_fraction.assign(packing.phase_names.size(), S(0));
+  }
+  for (std::size_t p = 0; p < packing.size(); ++p) {
+    const S c = packing.position[p][2], r = packing.radius[p];
+    const auto first = std::size_t(std::clamp<S>(std::floor((c - r - z0) / width), S(0), S(slices - 1)));
+    const auto last = std::size_t(std::clamp<S>(std::floor((c + r - z0) / width), S(0), S(slices - 1)));
+    for (std::size_t k = first; k <= last; ++k)
+      out[k].phase_fraction.at(packing.phase[p]) +=
+          sphere_slab_volume(c, r, out[k].z_low, out[k].z_high) / slab_volume;
+  }
+  for (auto& slice : out)
+    for (S f : slice.phase_fraction) slice.solid_fraction += f;
+  return out;
+}
+
+// The interior solid fraction of a profile: the mean of the slabs farther
+// than `end_zone` from either end face (all slabs when none is).
+template <class S>
+S interior_solid_fraction(const std::vector<AxialSlice<S>>& profile, std::type_identity_t<S> end_zone) {
+  if (profile.empty()) return S(0);
+  const S z0 = profile.front().z_low, z1 = profile.back().z_high;
+  S solid = S(0), length = S(0), all = S(0);
+  for (const auto& s : profile) {
+    const S w = s.z_high - s.z_low;
+    all += s.solid_fraction * w;
+    if (s.z_low >= z0 + end_zone && s.z_high <= z1 - end_zone) {
+      solid += s.solid_fraction * w;
+      length += w;
+    }
+  }
+  return length > S(0) ? solid / length : all / (z1 - z0);
+}
+
+// The profile as a table (mm; one row per slab).
+template <class S>
+void print_axial_profile(std::ostream& out, const std::vector<AxialSlice<S>>& profile,
+                         const std::vector<std::string>& phase_names) {
+  char line[256];
+  out << "solid fraction along z (slabs):\n      z mm           solid";
+  for (const auto& name : phase_names) {
+    std::snprintf(line, sizeof line, " %10s", name.c_str());
+    out << line;
+  }
+  out << "\n";
+  for (const auto& s : profile) {
+    std::snprintf(line, sizeof line, "  %6.2f-%6.2f   %6.4f", double(s.z_low) * 1e3,
+                  double(s.z_high) * 1e3, double(s.solid_fraction));
+    out << line;
+    for (S f : s.phase_fraction) {
+      std::snprintf(line, sizeof line, " %10.4f", double(f));
+      out << line;
+    }
+    out << "\n";
+  }
+}
+
 // Bonds per phase pair and mean bond coordination per phase. `table` is
 // the table the bonds were made with (its pair indices are in the store);
 // its phases are matched to the packing's by name.
