@@ -26,6 +26,7 @@
 #include <bdem/rig/curve.hpp>
 #include <bdem/rig/tension.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -277,8 +278,9 @@ inline void usage(const char* program, bool cyclic) {
       "  --out      output folder (default: out); the run works in DIR/in_progress and\n"
       "             replaces the outputs in DIR only when it ends or is stopped\n"
       "  --threads  OpenMP threads (default: all)\n"
-      "  --packing  packing file (overrides the parameter file)\n"
-      "  --preset paper  the full-size 100 x 200 mm sample (hours of run time)\n"
+      "  --packing  packing file (overrides the parameter file's sample)\n"
+      "  --preset paper  the full-size 100 x 200 mm sample, generated (overrides the parameter\n"
+      "             file's sample; hours of run time)\n"
       "  --resume   continue the run stopped (Ctrl-C, kill, crash) in DIR from its last\n"
       "             checkpoint, with the configuration stored there\n",
       program, program, cyclic ? "cyclic" : "monotonic", cyclic ? "cyclic" : "monotonic");
@@ -314,6 +316,9 @@ inline Options parse_options(int argc, char** argv, bool cyclic) {
       throw bdem::Error("unknown option '" + a + "' (see --help)");
     }
   }
+  if (!o.packing.empty() && o.paper)
+    throw bdem::Error("options --packing " + o.packing +
+                      " and --preset paper: each chooses the sample; give one of them");
   if (!o.resume.empty()) {
     if (!o.config.empty() || !o.packing.empty() || o.paper)
       throw bdem::Error("option --resume " + o.resume +
@@ -364,6 +369,87 @@ inline void write_gnuplot(const fs::path& out, bool cyclic) {
   } else {
     std::fprintf(stderr, "note: gnuplot not found; run 'gnuplot stress_strain.gp' in %s\n", out.c_str());
   }
+}
+
+// The command line's choice of sample over the parameter file's: --packing
+// FILE reads FILE; --preset paper generates the paper sample, dropping the
+// parameter file's packing file and cylinder override (the shipped
+// parameter files name the default sample's file, which would otherwise
+// be run instead).
+inline void apply_sample_options(const Options& o, RunConfig& c) {
+  if (!o.packing.empty()) c.packing_file = o.packing;
+  if (o.paper) {
+    c.packing_file.clear();
+    c.packing_preset = "paper";
+    c.packing_diameter = c.packing_height = 0;
+  }
+}
+
+// The configuration of a fresh run (not --resume): the built-in defaults
+// (the reference concrete, MODEL.md 7), the parameter file (--config, or
+// the shipped one), then the command line's sample. `config_used`: the
+// parameter file read, empty for none.
+inline RunConfig run_config(const Options& o, bool cyclic, std::string* config_used = nullptr,
+                            bool verbose = true) {
+  RunConfig cfg;
+  cfg.protocol = cyclic ? bdem::Protocol::cyclic(cfg.eps_c, {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}, 0.5e6)
+                        : bdem::Protocol::monotonic(3.0 * cfg.eps_c);
+  std::string config = o.config;
+#if defined(BDEM_EXAMPLES_CONFIG_DIR)
+  // The shipped, calibrated parameter file is the default.
+  if (config.empty()) {
+    const std::string shipped = std::string(BDEM_EXAMPLES_CONFIG_DIR) +
+                                (cyclic ? "/cyclic_default.json" : "/monotonic_default.json");
+    if (fs::exists(shipped)) config = shipped;
+  }
+#endif
+  if (!config.empty()) {
+    read_config(config, cfg);
+    if (verbose) std::printf("parameters: %s\n", config.c_str());
+  }
+  apply_sample_options(o, cfg);
+  if (config_used) *config_used = config;
+  return cfg;
+}
+
+// Which sample a run uses: its source (a file, or a preset generated from
+// a seed), the particle count per phase and the domain, for the summary.
+inline Json sample_json(const RunConfig& cfg, const bdem::Packing<double>& packing) {
+  Json j;
+  if (!cfg.packing_file.empty()) {
+    j["source"] = "file";
+    j["file"] = cfg.packing_file;
+  } else {
+    j["source"] = "preset";
+    j["preset"] = cfg.packing_preset;
+    j["seed"] = cfg.packing_seed;
+  }
+  j["particles"] = packing.size();
+  for (std::size_t k = 0; k < packing.phase_names.size(); ++k)
+    j["particles_" + packing.phase_names[k]] =
+        std::count(packing.phase.begin(), packing.phase.end(), bdem::PhaseId(k));
+  Json domain{{"kind", packing.domain.kind}};
+  for (const auto& [name, value] : packing.domain.parameters) domain[name] = value;
+  j["domain"] = domain;
+  return j;
+}
+
+// The same in one line: "file F" or "preset paper (generated, seed 1)",
+// the particle count and the domain in mm.
+inline std::string sample_line(const Json& sample) {
+  std::string line = sample.at("source") == "file"
+                         ? "file " + sample.at("file").get<std::string>()
+                         : "preset " + sample.at("preset").get<std::string>() + " (generated, seed " +
+                               std::to_string(sample.at("seed").get<std::uint64_t>()) + ")";
+  line += ", " + std::to_string(sample.at("particles").get<std::size_t>()) + " particles, " +
+          sample.at("domain").at("kind").get<std::string>();
+  for (const auto& [name, value] : sample.at("domain").items()) {
+    if (name == "kind") continue;
+    char number[64];
+    std::snprintf(number, sizeof number, " %s %.6g mm", name.c_str(), value.get<double>() * 1e3);
+    line += number;
+  }
+  return line;
 }
 
 // The packing a run uses: read from a file, or generated from the preset.
@@ -518,33 +604,18 @@ inline int run(int argc, char** argv, bool cyclic) {
   const Options opt = parse_options(argc, argv, cyclic);
   const bool resuming = !opt.resume.empty();
   const fs::path out = opt.out, work = work_folder(out);
-  RunConfig cfg;
-  // Built-in defaults: the reference concrete (MODEL.md 7).
-  cfg.protocol = cyclic ? bdem::Protocol::cyclic(cfg.eps_c, {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}, 0.5e6)
-                        : bdem::Protocol::monotonic(3.0 * cfg.eps_c);
-  std::string config = opt.config;
+  Options fresh = opt;
   if (resuming) {
-    config = (work / "run_config.json").string();
-    if (!fs::exists(config))
-      throw bdem::Error(opt.resume + ": no run to resume (no " + config +
+    // The stored parameter file; its sample is the stored packing.txt.
+    fresh.config = (work / "run_config.json").string();
+    if (!fs::exists(fresh.config))
+      throw bdem::Error(opt.resume + ": no run to resume (no " + fresh.config +
                         "; a run that ended normally leaves none)");
     if (!fs::exists(work / "source.json"))
       throw bdem::Error((work / "source.json").string() + ": missing (not a folder of this driver?)");
   }
-#if defined(BDEM_EXAMPLES_CONFIG_DIR)
-  // The shipped, calibrated parameter file is the default.
-  if (config.empty()) {
-    const std::string shipped = std::string(BDEM_EXAMPLES_CONFIG_DIR) +
-                                (cyclic ? "/cyclic_default.json" : "/monotonic_default.json");
-    if (fs::exists(shipped)) config = shipped;
-  }
-#endif
-  if (!config.empty()) {
-    read_config(config, cfg);
-    std::printf("parameters: %s\n", config.c_str());
-  }
-  if (!opt.packing.empty()) cfg.packing_file = opt.packing;
-  if (opt.paper) cfg.packing_preset = "paper";
+  std::string config;
+  RunConfig cfg = run_config(fresh, cyclic, &config);
 #if defined(_OPENMP)
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const int threads = omp_get_max_threads();
@@ -554,6 +625,12 @@ inline int run(int argc, char** argv, bool cyclic) {
 
   // Every input is read and checked before the output folder is touched.
   const auto packing = load_packing(cfg, true);
+  Json sample = sample_json(cfg, packing);
+  if (resuming) {  // the sample the run started with (packing.txt is its copy)
+    const Json source = read_json((work / "source.json").string());
+    if (source.contains("sample")) sample = source.at("sample");
+  }
+  std::printf("sample source: %s\n", sample_line(sample).c_str());
   auto test = make_test(cfg, packing, cfg.model);
   auto& sim = *test.sim;
   auto& rig = *test.rig;
@@ -636,7 +713,8 @@ inline int run(int argc, char** argv, bool cyclic) {
     // Where the run came from, for the summary (also of a resumed run).
     const Json source{{"config_file", config.empty() ? std::string("built-in defaults") : config},
                       {"config", config.empty() ? Json("built-in defaults") : Json::parse(cfg.config_text)},
-                      {"packing", cfg.packing_file.empty() ? "generated:" + cfg.packing_preset : cfg.packing_file}};
+                      {"packing", cfg.packing_file.empty() ? "generated:" + cfg.packing_preset : cfg.packing_file},
+                      {"sample", sample}};
     bdem::write_file_atomically(work / "source.json", source.dump(2) + "\n");
   } else {
     fs::create_directories(work / "vtk");
@@ -860,6 +938,7 @@ inline int run(int argc, char** argv, bool cyclic) {
     }
     const Json source = read_json((work / "source.json").string());
     s["packing"] = source.at("packing");
+    s["sample"] = source.contains("sample") ? source.at("sample") : sample;
     s["config_file"] = source.at("config_file");
     s["config"] = source.at("config");
     bdem::write_file_atomically(work / "summary.json", s.dump(2) + "\n");
