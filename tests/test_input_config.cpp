@@ -102,6 +102,35 @@ int main() {
     CHECK_THROWS_WITH(read("adaptive.json", "{\"run\": {\"adaptive_time_step\": 1}}"),
                       "key 'run.adaptive_time_step': expected true or false");
   }
+  std::puts("tension, tension-compression and repeated protocols; glue_depth: read, written back, range-checked");
+  {
+    using bdem::SegmentKind;
+    const auto t = read("tension.json", "{\"protocol\": {\"type\": \"tension\", \"final_strain\": 2e-3},"
+                                        " \"run\": {\"glue_depth\": 0.002}}");
+    CHECK(t.protocol.segments == (std::vector<bdem::Segment>{{SegmentKind::pull_to_strain, 2e-3}}));
+    CHECK(t.run.glue_depth == 0.002);
+    CHECK(driver::config_json(t, false, {}, 0, 0.006)["run"]["glue_depth"] == 0.002);
+    CHECK(read("tension_default.json", "{\"protocol\": {\"type\": \"tension\"}}").protocol.segments ==
+          bdem::Protocol::direct_tension(1e-3).segments);
+    CHECK(read("glue_default.json", "{}").run.glue_depth == 0);
+    const auto tc = read("tc.json", "{\"protocol\": {\"type\": \"tension_compression\", \"eps_c\": 0.002,"
+                                    " \"tensile_strain\": 5e-4}}");
+    CHECK(tc.protocol.segments == bdem::Protocol::tension_compression(5e-4, 1e-3).segments);
+    const auto r = read("rep.json", "{\"protocol\": {\"type\": \"repeated\", \"eps_c\": 0.002, \"multiple\": 0.7,"
+                                    " \"cycles\": 4, \"sigma_min\": 2e5}}");
+    CHECK(r.protocol.segments == bdem::Protocol::repeated(0.002, 0.7, 4, 2e5).segments);
+    CHECK(read("rep_default.json", "{\"protocol\": {\"type\": \"repeated\"}}").protocol.segments ==
+          bdem::Protocol::repeated(0.0022, 0.8, 10, 0.5e6).segments);
+    CHECK_THROWS_WITH(read("tension_neg.json", "{\"protocol\": {\"type\": \"tension\", \"final_strain\": -1e-3}}"),
+                      "key 'protocol.final_strain'", "-0.001");
+    CHECK_THROWS_WITH(read("rep_cycles.json", "{\"protocol\": {\"type\": \"repeated\", \"cycles\": 0}}"),
+                      "key 'protocol.cycles'", "[1, 10000]");
+    CHECK_THROWS_WITH(read("rep_key.json", "{\"protocol\": {\"type\": \"tension\", \"multiples\": [1]}}"),
+                      "unknown key 'protocol.multiples'");
+    CHECK_THROWS_WITH(read("glue_neg.json", "{\"run\": {\"glue_depth\": -1}}"), "key 'run.glue_depth'");
+    write("pull.txt", "pull_to_strain 1e-3\nload_to_strain 1e-3\n");
+    CHECK(read("pfile_pull.json", "{\"protocol\": {\"type\": \"file\", \"file\": \"pull.txt\"}}").protocol.pulls());
+  }
   std::puts("end caps: read, written back, range-checked");
   {
     const auto c = read("caps.json", "{\"model\": {\"caps\": {\"depth\": 0.004, \"strength_factor\": 5}}}");
@@ -125,7 +154,8 @@ int main() {
     CHECK_THROWS_WITH(read("preset.json", "{\"packing\": {\"preset\": \"huge\"}}"),
                       "key 'packing.preset': expected \"default\" or \"paper\"");
     CHECK_THROWS_WITH(read("ptype.json", "{\"protocol\": {\"type\": \"sine\"}}"),
-                      "key 'protocol.type': expected \"cyclic\", \"monotonic\" or \"file\"");
+                      "key 'protocol.type': expected \"cyclic\", \"monotonic\", \"file\", \"tension\", "
+                      "\"tension_compression\" or \"repeated\"");
     CHECK_THROWS_WITH(read("soft.json", "{\"model\": {\"itz\": {\"softening\": \"cubic\"}}}"),
                       "key 'model.itz.softening'", "\"linear\" or \"exponential\"");
   }

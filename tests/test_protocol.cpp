@@ -89,6 +89,70 @@ void monotonic() {
   CHECK_THROWS_WITH(Protocol::monotonic(0.6), "not a concrete test");
 }
 
+// Direct tension, tension-compression and repeated cycles (Karsan & Jirsa).
+void tension_and_repeats() {
+  const Protocol t = Protocol::direct_tension(1e-3);
+  CHECK(t.segments.size() == 1 && t.segments[0].kind == SegmentKind::pull_to_strain);
+  CHECK(t.segments[0].target == 1e-3);
+  CHECK(t.pulls() && !Protocol::monotonic(1e-3).pulls());
+  CHECK_THROWS_WITH(Protocol::direct_tension(0.0), "direct tension protocol segment 1 (pull_to_strain)",
+                    "must be > 0");
+  CHECK_THROWS_WITH(Protocol::direct_tension(-1e-3), "pull_to_strain", "written positive");
+  CHECK_THROWS_WITH(Protocol::direct_tension(0.7), "pull_to_strain", "not a concrete test");
+
+  const Protocol tc = Protocol::tension_compression(3e-4, 1.1e-3);
+  CHECK(tc.segments == (std::vector<Segment>{{SegmentKind::pull_to_strain, 3e-4},
+                                             {SegmentKind::load_to_strain, 1.1e-3}}));
+  CHECK(tc.pulls());
+
+  const double eps_c = 0.0022;
+  const Protocol r = Protocol::repeated(eps_c, 0.8, 10, 0.5e6);
+  CHECK(r.segments.size() == 21);
+  for (std::size_t k = 0; k < r.segments.size(); ++k) {
+    CHECK(r.segments[k].kind == (k % 2 == 0 ? SegmentKind::load_to_strain : SegmentKind::unload_to_stress));
+    CHECK(r.segments[k].target == (k % 2 == 0 ? 0.8 * eps_c : 0.5e6));
+  }
+  CHECK(!r.pulls());
+  CHECK_THROWS_WITH(Protocol::repeated(eps_c, 0.8, 0, 0.5e6), "repeated protocol cycles", "[1, 10000]");
+  CHECK_THROWS_WITH(Protocol::repeated(eps_c, -0.8, 3, 0.5e6), "repeated protocol multiple");
+  CHECK_THROWS_WITH(Protocol::repeated(eps_c, 0.8, 3, -1.0), "segment 2", "unload_to_stress");
+
+  // The text form: equal load targets repeat a cycle; pulls take no unit
+  // and a positive tensile strain; all read back exactly.
+  const Protocol back = parse(r.to_text());
+  CHECK(back.segments == r.segments);
+  const Protocol mixed = parse(
+      "pull_to_strain 2e-4   # crack the sample\n"
+      "load_to_strain 0.001\n"
+      "unload_to_stress 0.5 MPa\n"
+      "load_to_strain 0.001  # the same strain again\n"
+      "pull_to_strain +1e-4\n");
+  CHECK(mixed.segments == (std::vector<Segment>{{SegmentKind::pull_to_strain, 2e-4},
+                                                {SegmentKind::load_to_strain, 0.001},
+                                                {SegmentKind::unload_to_stress, 0.5e6},
+                                                {SegmentKind::load_to_strain, 0.001},
+                                                {SegmentKind::pull_to_strain, 1e-4}}));
+  CHECK(parse(mixed.to_text()).segments == mixed.segments);
+  CHECK_THROWS_WITH(parse("pull_to_strain -2e-4\n"), "test:1: segment 1 (pull_to_strain) = -0.0002",
+                    "must be > 0", "written positive");
+  CHECK_THROWS_WITH(parse("load_to_strain 1e-3\npull_to_strain 0\n"), "test:2:", "(pull_to_strain) = 0",
+                    "must be > 0");
+  CHECK_THROWS_WITH(parse("pull_to_strain 0.6\n"), "test:1:", "above 0.5");
+  CHECK_THROWS_WITH(parse("pull_to_strain 1e-4 MPa\n"), "test:1:", "unit 'MPa' not allowed for pull_to_strain");
+  CHECK_THROWS_WITH(parse("pull_to_strain\n"), "test:1:", "expected a number after 'pull_to_strain'");
+  CHECK_THROWS_WITH(parse("pull_to_strain 1e-4 s\n"), "test:1:", "unit 's' not allowed", "strain: none");
+  CHECK_THROWS_WITH(parse("pull_to_strain 1e-4 5e-4\n"), "test:1:", "unit '5e-4' not allowed");
+  CHECK_THROWS_WITH(parse("pull_to_stress 1e6\n"), "test:1:", "unknown segment 'pull_to_stress'",
+                    "pull_to_strain <tensile strain>");
+  // A repeat is an equal target, never a lower one; the first must exceed 0.
+  CHECK_THROWS_WITH(parse("load_to_strain 0.002\nunload_to_stress 0\nload_to_strain 0.001\n"), "test:3:",
+                    "must exceed the previous one (0.002) or equal it");
+  CHECK_THROWS_WITH(parse("pull_to_strain 1e-4\nload_to_strain 0\n"), "test:2:",
+                    "must exceed the previous one (0)");
+  // An envelope test (cyclic) may not repeat.
+  CHECK_THROWS_WITH(Protocol::cyclic(eps_c, {1.0, 1.0}, 0.5e6), "segment 3", "must exceed");
+}
+
 }  // namespace
 
 int main() {
@@ -96,5 +160,6 @@ int main() {
   text_round_trip();
   units_comments_line_endings();
   monotonic();
+  tension_and_repeats();
   return check::report("test_protocol");
 }

@@ -37,5 +37,6 @@
 #include <bdem/rig/crack_history.hpp>
 #include <bdem/rig/curve.hpp>
 #include <bdem/rig/cycles.hpp>
+#include <bdem/rig/tension.hpp>
 #include <bdem/rig/protocol.hpp>
 #include <bdem/calibrate/calibration.hpp>

@@ -1,7 +1,8 @@
 #pragma once
 // Uniaxial compression rig (MODEL.md 4): two rigid platens normal to z, the
 // bottom one fixed, the top one driven by a Protocol at a prescribed strain
-// rate. Measurements, compression positive:
+// rate. Measurements, compression positive (also in tension, which makes
+// both negative):
 //   axial strain  = platen approach / initial height H0,
 //   axial stress  = mean platen force / initial cross-section A0,
 //   lateral strain = mean radial displacement / mean initial radius of the
@@ -9,6 +10,16 @@
 // The rig is a boundary of the Simulation: each step it applies the platen
 // forces, measures, moves to the next protocol segment when the current
 // one is done, and moves the top platen.
+//
+// Direct tension (glued platens): when the protocol pulls (pull_to_strain)
+// or RigSettings::glue_ends is set, the particles whose surface lies within
+// glue_depth of an end face at the start are glued to that platen
+// (GluedLayer, rig/platen.hpp): they move with it without rotating, and
+// the force that holds them (minus the resultant of all other forces on
+// them) adds to the platen's contact force. A pull moves the top platen
+// away at the strain rate; the stress then is negative (tension), the
+// strain negative (elongation). Tensile strength and fracture energy from
+// the curve rows: rig/tension.hpp.
 #include <bdem/core/error.hpp>
 #include <bdem/rig/platen.hpp>
 #include <bdem/rig/protocol.hpp>
@@ -31,9 +42,16 @@ struct RigSettings {
   // in time reversal_strain / strain_rate. 0: the speed jumps, which sends
   // a stress wave of about rho c dv through the sample at every reversal.
   S reversal_strain = S(0);
+  // Glued platens (see above): always when the protocol pulls; with
+  // glue_ends also for a protocol that does not (a compression test
+  // between glued platens). glue_depth [m]: how far from an end face a
+  // particle's surface may lie to be glued; 0: the mean particle radius.
+  bool glue_ends = false;
+  S glue_depth = S(0);
 
   void validate() const {
     require_positive(strain_rate, "rig strain_rate");
+    require_non_negative(glue_depth, "rig glue_depth");
     require_non_negative(reversal_strain, "rig reversal_strain");
     require_non_negative(area, "rig area");
     require_in_range(mantle_band, S(0.01), S(1), "rig mantle_band");
@@ -82,6 +100,15 @@ public:
     // reading every particle.
     bottom_.set_near_band(mean_r);
     top_.set_near_band(mean_r);
+    glued_ = settings_.glue_ends || protocol_.pulls();
+    if (glued_) {
+      const S depth = settings_.glue_depth > S(0) ? settings_.glue_depth : mean_r;
+      bottom_glue_.glue(p, bottom_.position(), +1, depth);
+      top_glue_.glue(p, top_.position(), -1, depth);
+      for (const Index k : top_glue_.particles())
+        require(!bottom_glue_.contains(k), "rig glue_depth", depth,
+                detail::concat("particle ", k, " would be glued to both platens (height ", height0_, " m)"));
+    }
     sim.add_boundary(typename Sim::Boundary{
         [this](Sim& s) { apply(s); },
         [this](const Sim& s, std::vector<S>& k) {
@@ -99,7 +126,8 @@ public:
           bottom_.scan(s.particles(), part_dt_, part, k0, k1);
           top_.scan(s.particles(), part_dt_, part, k0, k1);
         },
-        true});
+        // (the glue writes particles in apply(): before the integration)
+        !glued_});
     start_segment(0);
   }
   CompressionRig(const CompressionRig&) = delete;
@@ -114,9 +142,17 @@ public:
   S height0() const { return height0_; }
   S area0() const { return area0_; }
   S strain() const { return (height0_ - (top_.position() - bottom_.position())) / height0_; }
-  S stress() const { return S(0.5) * (top_.force() + bottom_.force()) / area0_; }
-  S top_stress() const { return top_.force() / area0_; }
-  S bottom_stress() const { return bottom_.force() / area0_; }
+  S stress() const { return S(0.5) * (top_force() + bottom_force()) / area0_; }
+  S top_stress() const { return top_force() / area0_; }
+  S bottom_stress() const { return bottom_force() / area0_; }
+  // Axial force of each platen on the sample (positive: pushing): contact
+  // and, with glued ends, glue.
+  S top_force() const { return top_.force() + (glued_ ? top_glue_.force() : S(0)); }
+  S bottom_force() const { return bottom_.force() + (glued_ ? bottom_glue_.force() : S(0)); }
+  // Whether the ends are glued, and the glued particles.
+  bool glued() const { return glued_; }
+  const GluedLayer<S>& top_glue() const { return top_glue_; }
+  const GluedLayer<S>& bottom_glue() const { return bottom_glue_; }
   S lateral_strain() const {
     S sum = 0, sum0 = 0;
     const auto& x = sim_.particles().position;
@@ -152,9 +188,15 @@ public:
     ar(height0_); ar(area0_); ar(axis_); ar(mantle_); ar(mantle_r0_);
     ar.expect(settings_.reversal_strain, "rig reversal_strain");
     ar(segment_); ar(cycle_); ar(segment_time_); ar(changed_); ar(ramp_from_); ar(ramp_to_);
+    if (glued_) {  // (a protocol that does not pull stores what it stored before)
+      ar.expect(settings_.glue_depth, "rig glue_depth");
+      ar(bottom_glue_); ar(top_glue_);
+    }
     if constexpr (Archive::loading) {
       bool ok = mantle_.size() == mantle_r0_.size() && segment_ <= protocol_.segments.size();
       for (const Index m : mantle_) ok = ok && m < sim_.particles().size();
+      for (const auto* g : {&bottom_glue_, &top_glue_})
+        for (const Index m : g->particles()) ok = ok && m < sim_.particles().size();
       if (!ok) ar.fail("corrupt: rig state out of range");
     }
   }
@@ -183,6 +225,7 @@ private:
         case SegmentKind::load_to_strain: ramp_to_ = -speed; break;
         case SegmentKind::unload_to_stress: ramp_to_ = +speed; break;
         case SegmentKind::hold: ramp_to_ = S(0); break;
+        case SegmentKind::pull_to_strain: ramp_to_ = +speed; break;
       }
     }
     // The end of the run stops the platen at once (nothing is measured after).
@@ -204,6 +247,7 @@ private:
       // Unloading ends at sigma_min, or if the platen lost the sample.
       case SegmentKind::unload_to_stress: return stress() <= S(s.target) || strain() <= S(0);
       case SegmentKind::hold: return segment_time_ >= S(s.target);
+      case SegmentKind::pull_to_strain: return -strain() >= S(s.target);
     }
     return true;
   }
@@ -218,6 +262,15 @@ private:
     sim.add_boundary_work(w_bottom + w_top);
     sim.add_friction_dissipation(slip_bottom + slip_top);
     sim.set_boundary_stored_energy(platen_stored_energy());
+    // The glue's reactions are this step's forces: measured before the
+    // segment test (which reads the stress); the glued particles then
+    // follow the platens' motion of this step.
+    auto& p = sim.particles();
+    const Vec3<S> g = sim.settings().gravity;
+    if (glued_) {
+      bottom_glue_.measure(p, g);
+      top_glue_.measure(p, g);
+    }
     changed_ = false;
     if (!finished() && segment_done()) {
       if (protocol_.segments[segment_].kind == SegmentKind::unload_to_stress) ++cycle_;
@@ -226,6 +279,9 @@ private:
     } else if (!finished()) {
       top_.set_velocity(platen_velocity());
     }
+    if (glued_)
+      sim.add_boundary_work(bottom_glue_.move(p, g, bottom_.position() + bottom_.velocity() * dt, dt) +
+                            top_glue_.move(p, g, top_.position() + top_.velocity() * dt, dt));
     top_.advance(dt);
     segment_time_ += dt;
   }
@@ -234,6 +290,8 @@ private:
   Protocol protocol_;
   RigSettings<S> settings_;
   PlatenType bottom_, top_;
+  bool glued_ = false;
+  GluedLayer<S> bottom_glue_, top_glue_;
   S height0_ = 0, area0_ = 0;
   std::array<S, 2> axis_{};
   std::vector<Index> mantle_;

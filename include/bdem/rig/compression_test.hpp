@@ -22,6 +22,10 @@ struct CompressionTestSettings {
   double time_step_target = 0;   // > 0: per-particle mass scaling to this step [s] (SimulationSettings)
   bool adaptive_time_step = false;   // renew the step estimate as contacts form and bonds break
   std::uint64_t output_every = 100;  // curve row interval [steps]
+  // Glued platens (RigSettings): always for a protocol that pulls; glue_ends
+  // for one that does not; glue_depth [m], 0: the mean particle radius.
+  bool glue_ends = false;
+  double glue_depth = 0;
 };
 
 struct ConcreteCompressionTest {
@@ -48,6 +52,8 @@ inline ConcreteCompressionTest make_concrete_test(const Packing<double>& packing
   RigSettings<double> rs;
   rs.strain_rate = settings.strain_rate;
   rs.reversal_strain = settings.reversal_strain;
+  rs.glue_ends = settings.glue_ends;
+  rs.glue_depth = settings.glue_depth;
   if (packing.domain.kind == "cylinder") {
     const double d = packing.domain.get("diameter");
     rs.area = pi<double> * 0.25 * d * d;

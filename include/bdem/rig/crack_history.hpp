@@ -7,9 +7,15 @@
 //   reopened - in tension again after having closed,
 //   broken   - removed (tension or shear capacity exhausted).
 // States are sampled at the output interval; every change is an event with
-// the step, the cycle and the axial strain at which it was seen.
+// the step, the cycle and the axial strain at which it was seen, and, when
+// update() is given the particle positions, the bond's direction then: the
+// unit vector from particle i's centre to particle j's (for a broken bond,
+// at the first sample after the breakage; zero without positions). Crack
+// orientations: the angle between it and the loading axis z
+// (scripts/crack_orientation.py).
 #include <bdem/core/bonds.hpp>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +41,7 @@ struct CrackEvent {
   std::uint64_t step = 0;
   std::size_t cycle = 0;
   double strain = 0;
+  std::array<double, 3> normal{};  // unit vector from i to j when seen (zero: no positions given)
 };
 
 class CrackHistory {
@@ -42,12 +49,21 @@ public:
   // `damage_threshold`: damage below it counts as intact (round-off).
   explicit CrackHistory(double damage_threshold = 1e-6) : threshold_(damage_threshold) {}
 
+  // `positions` (the particles' centres, optional): the events' bond directions.
   template <class S, class State>
-  void update(const BondStore<S, State>& bonds, std::uint64_t step, std::size_t cycle, double strain) {
+  void update(const BondStore<S, State>& bonds, std::uint64_t step, std::size_t cycle, double strain,
+              const Vec3Column<S>* positions = nullptr) {
     if (state_.size() < bonds.created()) state_.resize(bonds.created(), CrackState::intact);
     auto change = [&](Index id, Index i, Index j, PairIndex pair, CrackState to) {
       if (state_[id] == to) return;
-      events_.push_back({id, i, j, pair, state_[id], to, step, cycle, strain});
+      std::array<double, 3> n{};
+      if (positions && i < positions->size() && j < positions->size()) {
+        const Vec3<S> d = (*positions)[j] - (*positions)[i];
+        const S length = d.norm();
+        if (length > S(0))
+          for (int c = 0; c < 3; ++c) n[c] = double(d[c] / length);
+      }
+      events_.push_back({id, i, j, pair, state_[id], to, step, cycle, strain, n});
       state_[id] = to;
     };
     for (; broken_seen_ < bonds.broken.size(); ++broken_seen_) {

@@ -6,7 +6,8 @@
 // then the reload (segment 2k) up to eps_un again.
 //   E_un = (sigma_un - sigma_p) / (eps_un - eps_p)    unloading secant
 //   E_re = (sigma_re - sigma_p) / (eps_un - eps_p)    reloading secant,
-//          sigma_re = stress when reloading meets eps_un again
+//          sigma_re = stress when reloading meets eps_un again (a reload
+//          that ends at the same strain target, repeated cycles: at its end)
 //   loop_energy = closed integral of sigma d eps from the unloading point
 //          back to eps_un [J/m^3] (energy dissipated per unit volume).
 #include <bdem/rig/curve.hpp>
@@ -69,9 +70,15 @@ inline std::vector<CycleRecord> analyse_cycles(const std::vector<CurveRow>& rows
     for (std::size_t r = turn_un + 1; r < rows.size(); ++r) {
       const auto& a = rows[r - 1];
       const auto& b = rows[r];
-      if (b.segment > reload) break;
+      // A reload to the strain of the unloading point (repeated cycles,
+      // Protocol::repeated) ends where the load did, one step short of the
+      // target like eps_un: it meets eps_un at its turning row, within 1 %
+      // of the loop's strain range (extrapolated over the last two rows).
+      const bool repeat_end = b.segment == reload + 1 && a.segment == reload && a.strain < c.eps_un &&
+                              b.strain >= c.eps_un - 0.01 * (c.eps_un - c.eps_p);
+      if (b.segment > reload && !repeat_end) break;
       // Reloading meets eps_un: interpolate the crossing and close the loop.
-      if (b.segment == reload && b.strain >= c.eps_un && a.strain < c.eps_un) {
+      if ((b.segment == reload && b.strain >= c.eps_un && a.strain < c.eps_un) || repeat_end) {
         const double t = (c.eps_un - a.strain) / (b.strain - a.strain);
         c.sigma_re = a.stress + t * (b.stress - a.stress);
         area += 0.5 * (a.stress + c.sigma_re) * (c.eps_un - a.strain);

@@ -11,6 +11,8 @@
 // only the particles that were within a band of it at its last full scan,
 // until the platen's and the particles' moves could have closed the band:
 // the same touches in the same order, so the same bits.
+// GluedLayer (below): the particles glued to a platen for a direct tension
+// test.
 #include <bdem/core/pair_kinematics.hpp>
 #include <bdem/core/parallel.hpp>
 #include <bdem/core/particles.hpp>
@@ -265,6 +267,87 @@ private:
   bool near_valid_ = false, full_scan_ = true, collect_ = false;
   S near_z_ = S(0), band_ = S(0);
   MotionBound<S> near_motion_{};
+};
+
+// The particles glued to a platen (a direct tension test: the platens of
+// the rig are glued to the end faces, rig/compression_rig.hpp): those whose
+// surface lies within `depth` of the platen when glued. Each step, after
+// every other force on them is known and before the integration:
+//  * measure() sums the force the platen exerts on each of them to keep it
+//    on its path, R = -(F + m g) (F: the forces of bonds, contacts and the
+//    platen's contact on it; with R its resultant is zero), along the
+//    platen's facing (force(): positive pushing, negative pulling);
+//  * move() sets its force to -m g, its torque and spin to zero and its
+//    velocity to (target - x) / dt, so that the leapfrog moves it to its
+//    target (to round-off): its glued position (x0, y0, z0) shifted by the
+//    platen's displacement since the gluing, without rotation. It returns
+//    the platen's work on the glued particles over the step: the
+//    reactions' work R . v dt and the kinetic energy the imposed velocities
+//    add (a velocity jump when the platen changes speed).
+template <class S>
+class GluedLayer {
+public:
+  // Glues the particles whose surface lies within `depth` of the platen at
+  // z (`facing` as Platen's: +1 below the sample, -1 above it).
+  void glue(const ParticleStore<S>& p, S z, int facing, S depth) {
+    require(facing == 1 || facing == -1, "glued layer facing", facing, "must be +1 (bottom) or -1 (top)");
+    require_non_negative(depth, "glued layer depth");
+    facing_ = facing;
+    index_.clear();
+    offset_.clear();
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (S(facing) * (p.position[k].z() - z) - p.radius[k] <= depth) {
+        index_.push_back(Index(k));
+        offset_.push_back(p.position[k] - Vec3<S>(0, 0, z));
+      }
+  }
+
+  const std::vector<Index>& particles() const { return index_; }
+  std::size_t size() const { return index_.size(); }
+  bool contains(Index k) const { return std::binary_search(index_.begin(), index_.end(), k); }
+  // Where glued particle m (of particles()) belongs with the platen at z.
+  Vec3<S> target(std::size_t m, S z) const { return offset_[m] + Vec3<S>(0, 0, z); }
+  // The reactions' axial sum at the last measure() (positive: pushing).
+  S force() const { return force_; }
+
+  S measure(const ParticleStore<S>& p, const Vec3<S>& gravity) {
+    S axial = 0;
+    for (const Index k : index_) axial -= S(facing_) * (p.force[k] + p.mass[k] * gravity).z();
+    force_ = axial;
+    return axial;
+  }
+  S move(ParticleStore<S>& p, const Vec3<S>& gravity, S z_next, S dt) {
+    S work = 0;
+    for (std::size_t m = 0; m < index_.size(); ++m) {
+      const Index k = index_[m];
+      const Vec3<S> weight = p.mass[k] * gravity;
+      const Vec3<S> reaction = -(p.force[k] + weight);
+      const Vec3<S> v = (target(m, z_next) - p.position[k]) / dt;
+      work += reaction.dot(v) * dt +
+              S(0.5) * (p.mass[k] * (v.squaredNorm() - p.velocity[k].squaredNorm()) -
+                        p.inertia[k] * p.spin[k].squaredNorm());
+      p.force[k] = -weight;  // (the integrator adds m g: a resultant of exactly zero)
+      p.torque[k].setZero();
+      p.spin[k].setZero();
+      p.velocity[k] = v;
+    }
+    return work;
+  }
+
+  // Checkpoints (io/checkpoint.hpp).
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar.expect(facing_, "glued layer facing");
+    ar(index_); ar(offset_); ar(force_);
+    if constexpr (Archive::loading)
+      if (index_.size() != offset_.size()) ar.fail("corrupt: glued layer columns disagree");
+  }
+
+private:
+  int facing_ = 1;
+  std::vector<Index> index_;     // ascending
+  std::vector<Vec3<S>> offset_;  // glued position - (0, 0, platen z) at the gluing
+  S force_ = S(0);
 };
 
 }  // namespace bdem

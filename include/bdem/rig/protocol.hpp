@@ -3,10 +3,18 @@
 //     load_to_strain <eps>        compress until the axial strain reaches eps
 //     unload_to_stress <sigma>    decompress until the axial stress falls to sigma
 //     hold <seconds>              keep the platen still
+//     pull_to_strain <eps_t>      pull the (glued) ends apart until the axial
+//                                 strain reaches -eps_t (eps_t > 0: the tensile
+//                                 strain, elongation / H0)
 // Compression is positive (concrete convention): strains and stresses of
-// the rig are positive in compression. Stresses in the text form take an
-// optional unit, Pa (default) or MPa. Lines starting with '#' are comments.
-// Monotonic loading is one load_to_strain segment.
+// the rig are positive in compression, so a pull drives them negative; the
+// pull target alone is written as a positive tensile strain. Stresses in
+// the text form take an optional unit, Pa (default) or MPa. Lines starting
+// with '#' are comments. Monotonic loading is one load_to_strain segment,
+// a direct tension test one pull_to_strain segment (the rig glues the end
+// layers to the platens when the protocol pulls, rig/compression_rig.hpp).
+// Load targets never fall: each exceeds the previous load target or, for
+// cycles repeated to one strain, equals it.
 #include <bdem/core/error.hpp>
 
 #include <charconv>
@@ -19,20 +27,21 @@
 
 namespace bdem {
 
-enum class SegmentKind { load_to_strain, unload_to_stress, hold };
+enum class SegmentKind { load_to_strain, unload_to_stress, hold, pull_to_strain };
 
 inline const char* to_string(SegmentKind k) {
   switch (k) {
     case SegmentKind::load_to_strain: return "load_to_strain";
     case SegmentKind::unload_to_stress: return "unload_to_stress";
     case SegmentKind::hold: return "hold";
+    case SegmentKind::pull_to_strain: return "pull_to_strain";
   }
   return "unknown";
 }
 
 struct Segment {
   SegmentKind kind = SegmentKind::load_to_strain;
-  double target = 0;  // strain, stress [Pa] or duration [s]
+  double target = 0;  // strain, stress [Pa], duration [s] or tensile strain (pull, > 0)
   friend bool operator==(const Segment&, const Segment&) = default;
 };
 
@@ -48,7 +57,8 @@ struct Protocol {
 
   // The usual increasing-amplitude cyclic test: load to each envelope
   // strain (multiples of the strain at peak eps_c), unload to sigma_min,
-  // reload to the next; the last load segment is not unloaded.
+  // reload to the next; the last load segment is not unloaded. The
+  // envelope strains must increase strictly.
   static Protocol cyclic(double eps_c, const std::vector<double>& multiples, double sigma_min) {
     require_positive(eps_c, "cyclic protocol eps_c");
     require(!multiples.empty(), "cyclic protocol multiples", multiples.size(), "must not be empty");
@@ -57,26 +67,81 @@ struct Protocol {
       p.segments.push_back({SegmentKind::load_to_strain, multiples[k] * eps_c});
       if (k + 1 < multiples.size()) p.segments.push_back({SegmentKind::unload_to_stress, sigma_min});
     }
-    p.validate("cyclic protocol");
+    p.validate("cyclic protocol", false);
     return p;
   }
 
-  // Load targets increase strictly and stay below 0.5; unload targets are
-  // finite and >= 0; holds are finite and > 0.
-  void validate(const std::string& where) const {
+  // Cycles of constant amplitude (Karsan & Jirsa 1969, "cycles to a
+  // constant strain"): `cycles` times load to multiple * eps_c and unload to
+  // sigma_min, then reload once more to the same strain, so that every
+  // loop closes (cycles.hpp finds `cycles` cycles; the reload of cycle k
+  // crosses its unloading branch at the common point, and the common points
+  // of the repeated cycles fall to the stability point). 2 cycles + 1
+  // segments.
+  static Protocol repeated(double eps_c, double multiple, std::size_t cycles, double sigma_min) {
+    require_positive(eps_c, "repeated protocol eps_c");
+    require_positive(multiple, "repeated protocol multiple");
+    require(cycles >= 1 && cycles <= 10000, "repeated protocol cycles", cycles, "must lie in [1, 10000]");
+    Protocol p;
+    for (std::size_t k = 0; k < cycles; ++k) {
+      p.segments.push_back({SegmentKind::load_to_strain, multiple * eps_c});
+      p.segments.push_back({SegmentKind::unload_to_stress, sigma_min});
+    }
+    p.segments.push_back({SegmentKind::load_to_strain, multiple * eps_c});
+    p.validate("repeated protocol");
+    return p;
+  }
+
+  // A direct tension test: pull the glued ends apart to the tensile strain
+  // final_strain (> 0: elongation / H0).
+  static Protocol direct_tension(double final_strain) {
+    Protocol p;
+    p.segments.push_back({SegmentKind::pull_to_strain, final_strain});
+    p.validate("direct tension protocol");
+    return p;
+  }
+
+  // A tension-compression reversal of the whole specimen: pull to the
+  // tensile strain tensile_strain (past the tensile peak: a crack opens),
+  // then compress to the (compressive) strain compressive_strain (the
+  // crack closes and the sample bears again).
+  static Protocol tension_compression(double tensile_strain, double compressive_strain) {
+    Protocol p;
+    p.segments.push_back({SegmentKind::pull_to_strain, tensile_strain});
+    p.segments.push_back({SegmentKind::load_to_strain, compressive_strain});
+    p.validate("tension-compression protocol");
+    return p;
+  }
+
+  // Whether a segment pulls: the rig then glues the end layers to the platens.
+  bool pulls() const {
+    for (const auto& s : segments)
+      if (s.kind == SegmentKind::pull_to_strain) return true;
+    return false;
+  }
+
+  // Load targets never fall and stay below 0.5 (with `repeats` false they
+  // increase strictly: an envelope test); unload targets are finite and
+  // >= 0; holds are finite and > 0; pull targets (tensile strains) are
+  // finite, > 0 and below 0.5.
+  void validate(const std::string& where, bool repeats = true) const {
     require(!segments.empty(), where + " segments", segments.size(), "must not be empty");
     double last = 0;
     for (std::size_t k = 0; k < segments.size(); ++k)
       check_segment(segments[k], last,
-                    detail::concat(where, " segment ", k + 1, " (", to_string(segments[k].kind), ")"));
+                    detail::concat(where, " segment ", k + 1, " (", to_string(segments[k].kind), ")"),
+                    repeats);
   }
 
   // One segment after the load target `last` (updated); `field` names it.
-  static void check_segment(const Segment& s, double& last, const std::string& field) {
+  // `repeats`: a load target may equal the previous one (not the first).
+  static void check_segment(const Segment& s, double& last, const std::string& field, bool repeats = true) {
     switch (s.kind) {
       case SegmentKind::load_to_strain:
-        require(std::isfinite(s.target) && s.target > last, field, s.target,
-                detail::concat("the strain target must exceed the previous one (", last, ")"));
+        require(std::isfinite(s.target) && (s.target > last || (repeats && last > 0 && s.target == last)),
+                field, s.target,
+                detail::concat("the strain target must exceed the previous one (", last, ")",
+                               repeats && last > 0 ? " or equal it (repeated cycles)" : ""));
         require(s.target < 0.5, field, s.target, "a strain above 0.5 is not a concrete test");
         last = s.target;
         break;
@@ -86,6 +151,12 @@ struct Protocol {
       case SegmentKind::hold:
         require_positive(s.target, field);
         break;
+      case SegmentKind::pull_to_strain:
+        require(std::isfinite(s.target) && s.target > 0, field, s.target,
+                "the tensile strain (elongation / H0) must be > 0 (written positive; the rig's "
+                "strain, compression positive, then falls to minus it)");
+        require(s.target < 0.5, field, s.target, "a tensile strain above 0.5 is not a concrete test");
+        break;
       default:
         require(false, field, int(s.kind), "unknown segment kind");
     }
@@ -94,7 +165,7 @@ struct Protocol {
   std::string to_text() const {
     std::ostringstream out;
     out.precision(17);
-    out << "# bdem loading protocol: compression positive; stress in Pa, hold in s\n";
+    out << "# bdem loading protocol: compression positive; stress in Pa, hold in s; pull: tensile strain\n";
     for (const auto& s : segments) out << to_string(s.kind) << ' ' << s.target << '\n';
     return out.str();
   }
@@ -105,7 +176,7 @@ struct Protocol {
   static Protocol parse(std::istream& in, const std::string& name) {
     static constexpr const char* form =
         "expected '<segment> <value> [unit]' with segment load_to_strain <strain>, "
-        "unload_to_stress <stress> [Pa|MPa] or hold <seconds> [s]";
+        "pull_to_strain <tensile strain>, unload_to_stress <stress> [Pa|MPa] or hold <seconds> [s]";
     Protocol p;
     std::string line;
     std::size_t number = 0;
@@ -135,6 +206,7 @@ struct Protocol {
       if (kind == "load_to_strain") s.kind = SegmentKind::load_to_strain;
       else if (kind == "unload_to_stress") s.kind = SegmentKind::unload_to_stress;
       else if (kind == "hold") s.kind = SegmentKind::hold;
+      else if (kind == "pull_to_strain") s.kind = SegmentKind::pull_to_strain;
       else
         throw Error(detail::concat(where, ": unknown segment '", shorten(kind), "'; ", form));
       if (words.size() < 2)
