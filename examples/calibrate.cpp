@@ -8,6 +8,8 @@
 //             [--E 30e9 --nu 0.2 --f_c 40e6 --eps_c 0.0022] [--max-runs 6] [--threads N]
 #include "compression_driver.hpp"
 
+#include <bdem/rig/tension.hpp>
+
 #include <bdem/calibrate/calibration.hpp>
 
 #include <charconv>
@@ -122,6 +124,22 @@ int run(int argc, char** argv) {
   const auto report = bdem::calibrate(cfg.model, settings, run_monotonic, on_run);
   const auto& best = report.result();
 
+  // Direct tension of the calibrated parameters (glued platens): f_t and
+  // G_F against fib Model Code 2010 for this f_c (f_ctm = 0.3 (f_c - 8
+  // MPa)^(2/3), G_F = 73 f_c^0.18 N/m, f_c in MPa). A check that the
+  // report states, not a fit: the start file holds the tensile parameters.
+  driver::RunConfig pull = cfg;
+  pull.protocol = bdem::Protocol::direct_tension(5e-3);
+  std::printf("direct tension of the calibrated parameters (to a tensile strain of 5e-3):\n");
+  auto tension_test = driver::make_test(pull, packing, best.params);
+  const auto tension_rows = driver::run_with_progress(tension_test, pull, {}, {});
+  bdem::CsvWriter tw(out / "tension_curve.csv", bdem::curve_columns(bdem::pair_names(tension_test.sim->table())));
+  for (const auto& r : tension_rows) tw.row(std::span<const double>(bdem::curve_values(r)));
+  const auto tension = bdem::tension_response(tension_rows, pull.protocol, tension_test.rig->height0());
+  const double fcm = opt.targets.f_c / 1e6;
+  const double f_t_target = 0.3e6 * std::pow(std::max(fcm - 8, 0.0), 2.0 / 3.0);
+  const double G_F_target = 73 * std::pow(fcm, 0.18);
+
   // The calibrated parameter file: the cyclic test with these parameters.
   driver::RunConfig calibrated = cfg;
   calibrated.model = best.params;
@@ -138,6 +156,11 @@ int run(int argc, char** argv) {
                   {"stress_at_2_eps_c", opt.targets.stress(2 * opt.targets.eps_c)},
                   {"stress_at_2.5_eps_c", opt.targets.stress(2.5 * opt.targets.eps_c)},
                   {"stress_at_3_eps_c", opt.targets.stress(3 * opt.targets.eps_c)}};
+  j["tension"] = {{"curve", "tension_curve.csv"}, {"f_t", tension.f_t}, {"G_F", tension.G_F},
+                  {"G_F_post_peak", tension.G_F_post_peak}, {"softened", tension.softened},
+                  {"eps_t_peak", tension.eps_t_peak},
+                  {"f_t_target_fib2010", f_t_target}, {"G_F_target_fib2010", G_F_target},
+                  {"error_f_t", tension.f_t / f_t_target - 1}, {"error_G_F", tension.G_F / G_F_target - 1}};
   j["converged"] = report.converged;
   j["best_run"] = report.best + 1;
   double total = 0;
@@ -164,13 +187,18 @@ int run(int argc, char** argv) {
               "  eps_c %.3e      target %.3e error %+.1f %%\n"
               "  nu    %.3f      target %.3f (fitted through alpha = %.4g)\n"
               "  sigma at 1.5, 2, 2.5, 3 eps_c: errors %+.1f, %+.1f, %+.1f, %+.1f %% (target curve)\n"
+              "  direct tension: f_t %.2f MPa (fib MC2010 %.2f, %+.1f %%), G_F %.1f N/m (fib MC2010 %.1f, "
+              "%+.1f %%)%s\n"
               "wrote %s/calibrated.json and calibration_report.json\n",
               report.converged ? "converged" : "did NOT converge", report.runs.size(), total,
               report.best + 1, best.response.E / 1e9, opt.targets.E / 1e9, 100 * best.error_E,
               best.response.f_c / 1e6, opt.targets.f_c / 1e6, 100 * best.error_f_c,
               best.response.eps_c, opt.targets.eps_c, 100 * best.error_eps_c, best.response.nu,
               opt.targets.nu, best.params.mortar.alpha, 100 * best.error_1_5, 100 * best.error_2,
-              100 * best.error_2_5, 100 * best.error_3, out.c_str());
+              100 * best.error_2_5, 100 * best.error_3, tension.f_t / 1e6, f_t_target / 1e6,
+              100 * (tension.f_t / f_t_target - 1), tension.G_F, G_F_target,
+              100 * (tension.G_F / G_F_target - 1),
+              tension.softened ? "" : " (not softened to 1 % of f_t: a lower bound)", out.c_str());
   return report.converged ? 0 : 1;
 }
 
