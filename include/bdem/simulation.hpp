@@ -230,9 +230,8 @@ public:
     // thread t for the particles it integrates (ascending runs), after
     // their forces are complete, then apply(sim), which then only sums the
     // parts. The boundary's per-particle work then runs on the thread that
-    // owns the particles, not in the step's one-thread section (the rig's
-    // platens: 8-10 us of a 250 us two-thread step on the default sample,
-    // 1.5 us after). During apply_part the position, velocity and spin
+    // owns the particles, not in the step's one-thread section (its cost:
+    // docs/PERFORMANCE.md). During apply_part the position, velocity and spin
     // columns may hold rows past sim.particles().size() (the team's halo):
     // count the particles with size().
     std::function<void(Simulation&, std::size_t)> prepare_parts = {};
@@ -434,8 +433,7 @@ public:
   // steps in a row share one OpenMP region: between two of them the team
   // waits on a barrier while the master thread ends the step, calls more()
   // and starts the next one. That saves the region's fork and join, which
-  // cost GOMP about 5 us a step against 1 us for the two waits
-  // (docs/PERFORMANCE.md, section 2.16). A step that needs the runtime
+  // cost more than the two waits (docs/PERFORMANCE.md, section 2.16). A step that needs the runtime
   // outside a region (a neighbour rebuild, the first step's time-step
   // choice, another team size) runs between two regions. more() runs on
   // the master thread inside the region: an OpenMP loop it starts runs on
@@ -1078,15 +1076,14 @@ private:
   // From this many particles on, the bond pass prefetches its j particles
   // (prefetch_bond_partners). Below, their rows (120 bytes each in the five
   // columns the pass reads) stay in the cache, and the ten hints per bond
-  // cost time: 1e4 particles 5 % slower, 1e5 1.22x faster (paired in one
-  // process, docs/PERFORMANCE.md, section 2.11).
+  // cost time (docs/PERFORMANCE.md, section 2.11: slower at 1e4 particles,
+  // faster at 1e5).
   static constexpr std::size_t partner_prefetch_min_particles = 32768;
 
   // One batch of the store's rows, `first` on (this block's or the next
   // one's), into the cache: every column the bond pass reads, and for
   // writing those it writes (core/prefetch.hpp). Three batches ahead: the
-  // 1e5 and 1e6 cylinders' steps were 15 % shorter with 32-64 rows, less so
-  // with 128 (docs/PERFORMANCE.md, section 2.9).
+  // best of the distances measured in docs/PERFORMANCE.md, section 2.9.
   static constexpr std::size_t bond_prefetch_distance = 3 * BondBatch::size;
   void prefetch_bond_rows(const Bonds& B, std::size_t first, BondPass pass) {
     constexpr std::size_t m = BondBatch::size;
@@ -1536,7 +1533,7 @@ private:
     std::vector<std::size_t> halo_owners;
     std::size_t halo_block = no_block;
     // Empty, in the memory it holds (a rebuild then faults in no fresh
-    // pages: 0.5 ms for a few hundred kB on this VM, docs/PERFORMANCE.md 2.16).
+    // pages, which are slow to fault in: docs/PERFORMANCE.md 2.16).
     void reset() {
       particles[0] = particles[1] = bonds[0] = bonds[1] = 0;
       before.clear();
@@ -1734,8 +1731,7 @@ private:
   // The trial runs over the first team steps and again every
   // scheme_retrial_interval team steps: the first one sees the owned pass
   // before its split is balanced, and a noisy machine can mislead one
-  // trial (the owned pass is 20-40 % faster on the default sample, yet a
-  // first trial has kept the gather).
+  // trial (a first trial has kept the slower gather: docs/PERFORMANCE.md).
   ForceScheme team_scheme(int threads) {
     if (settings_.force_scheme != ForceScheme::automatic || threads <= 1)
       return settings_.force_scheme == ForceScheme::owned ? ForceScheme::owned : ForceScheme::gather;

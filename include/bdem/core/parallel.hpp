@@ -84,9 +84,9 @@ void spin_until(unsigned threads, Ready&& ready) {
 }
 
 // A barrier for the threads of one parallel region. GOMP's barrier makes
-// a futex wake system call in the last thread to arrive, every time: 1.9 us
-// on this VM against 0.5 us here, two or three times in each team step
-// (docs/PERFORMANCE.md, section 2.15). A waiting thread spins, then yields
+// a futex wake system call in the last thread to arrive, every time, two
+// or three times in each team step (timings: docs/PERFORMANCE.md, section
+// 2.15). A waiting thread spins, then yields
 // (spin_until). Everything a thread wrote before wait() is visible to
 // every thread after.
 class SpinBarrier {
