@@ -81,6 +81,26 @@ inline bool parse_packing_number(std::string_view s, double& out) {
   return parse_number(s, out);
 }
 
+// A field or line for an error message: quoted, cut at 60 characters, on one line.
+inline std::string quote_field(std::string_view s) {
+  std::string t(s.substr(0, 60));
+  for (char& c : t)
+    if (static_cast<unsigned char>(c) < 0x20) c = '?';
+  return "'" + t + (s.size() > 60 ? "...'" : "'");
+}
+
+// Columns 1-4 of a sphere line, x y z r, into v: finite numbers, r > 0.
+// Returns what is wrong (empty when nothing), for the reader's own error.
+inline std::string sphere_columns(const std::vector<std::string_view>& t, double (&v)[4]) {
+  static const char* names[] = {"x", "y", "z", "r"};
+  for (std::size_t c = 0; c < 4; ++c)
+    if (!parse_packing_number(t[c], v[c]) || !std::isfinite(v[c]))
+      return concat("column ", c + 1, " (", names[c], ") = ", quote_field(t[c]),
+                    ": expected a finite number");
+  if (!(v[3] > 0)) return concat("column 4 (r) = ", quote_field(t[3]), ": expected a radius > 0");
+  return {};
+}
+
 // Particle index order by centre (x, then y, then z; -0 equals +0), to
 // find coincident centres in O(n log n) without a hash of every particle.
 template <class S>
@@ -192,12 +212,7 @@ Packing<S> read_packing_text(std::istream& in, const std::string& source = "<str
   auto fail = [&](const std::string& what) -> void {
     throw Error(concat(source, ":", number, ": ", what));
   };
-  auto quote = [](std::string_view s) {
-    std::string t(s.substr(0, 60));
-    for (char& c : t)
-      if (static_cast<unsigned char>(c) < 0x20) c = '?';  // keep the message on one line
-    return "'" + t + (s.size() > 60 ? "...'" : "'");
-  };
+  const auto quote = detail::quote_field;
   // Line of each header field once seen (0: not yet), to refuse a field given twice.
   std::size_t units_line = 0, columns_line = 0, domain_line = 0, phases_line = 0, seed_line = 0,
               count_line = 0;
@@ -344,13 +359,8 @@ Packing<S> read_packing_text(std::istream& in, const std::string& source = "<str
     const auto t = detail::split_spaces(line);
     if (t.size() != 5)
       fail(concat("expected 5 columns 'x y z r phase', found ", t.size(), " in ", quote(line)));
-    static const char* names[] = {"x", "y", "z", "r"};
     double v[4];
-    for (int c = 0; c < 4; ++c)
-      if (!detail::parse_packing_number(t[std::size_t(c)], v[c]) || !std::isfinite(v[c]))
-        fail(concat("column ", c + 1, " (", names[c], ") = ", quote(t[std::size_t(c)]),
-                    ": expected a finite number"));
-    if (!(v[3] > 0)) fail(concat("column 4 (r) = ", quote(t[3]), ": expected a radius > 0"));
+    if (const std::string wrong = detail::sphere_columns(t, v); !wrong.empty()) fail(wrong);
     if (!std::isfinite(S(v[0])) || !std::isfinite(S(v[1])) || !std::isfinite(S(v[2])) ||
         !std::isfinite(S(v[3])) || !(S(v[3]) > S(0)))
       fail(concat("line ", quote(line), ": a value does not fit the scalar type of the reader"));

@@ -120,12 +120,7 @@ Packing<S> read_plain_spheres(std::istream& in, const PlainSpheresOptions<S>& op
   auto fail = [&](const std::string& what) -> void {
     throw Error(concat(source, ":", number, ": ", what));
   };
-  auto quote = [](std::string_view s) {
-    std::string t(s.substr(0, 60));
-    for (char& c : t)
-      if (static_cast<unsigned char>(c) < 0x20) c = '?';
-    return "'" + t + (s.size() > 60 ? "...'" : "'");
-  };
+  const auto quote = detail::quote_field;
   std::vector<std::size_t> sphere_line;
   while (std::getline(in, line)) {
     ++number;
@@ -145,13 +140,8 @@ Packing<S> read_plain_spheres(std::istream& in, const PlainSpheresOptions<S>& op
       fail(concat("found ", t.size(), " columns in ", quote(line), "; expected ", columns,
                   " as on line ", columns_line, " (every sphere line has the same columns)"));
     }
-    static const char* names[] = {"x", "y", "z", "r"};
     double v[4];
-    for (int c = 0; c < 4; ++c)
-      if (!detail::parse_packing_number(t[std::size_t(c)], v[c]) || !std::isfinite(v[c]))
-        fail(concat("column ", c + 1, " (", names[c], ") = ", quote(t[std::size_t(c)]),
-                    ": expected a finite number"));
-    if (!(v[3] > 0)) fail(concat("column 4 (r) = ", quote(t[3]), ": expected a radius > 0"));
+    if (const std::string wrong = detail::sphere_columns(t, v); !wrong.empty()) fail(wrong);
     S s[4];
     for (int c = 0; c < 4; ++c) s[c] = S(v[c] * double(options.scale));
     if (!std::isfinite(s[0]) || !std::isfinite(s[1]) || !std::isfinite(s[2]) ||
