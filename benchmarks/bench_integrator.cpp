@@ -1,6 +1,7 @@
 // The leapfrog update alone (integrate/leapfrog.hpp), block by block as the
 // engine's step calls it: ns per particle for a sweep of N particles, one
-// thread, median of 31 repeats of 5 sweeps (docs/PERFORMANCE.md, 2.11).
+// thread, median of 31 repeats of 5 sweeps
+// (docs/archive/PERFORMANCE-history-2026-12-22.md, 2.11).
 // Usage: bench_integrator [N ...]   (default 10000 1000000)
 #include <bdem/core/parallel.hpp>
 #include <bdem/core/particles.hpp>

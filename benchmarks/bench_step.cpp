@@ -314,7 +314,8 @@ int main(int argc, char** argv) try {
 #endif
 #if defined(BDEM_SIMULATION_HAS_REBALANCE)
     // And an owned team has measured its threads once and moved its split
-    // (docs/PERFORMANCE.md, 2.12): the split of a long run, not the first.
+    // (docs/archive/PERFORMANCE-history-2026-12-22.md, 2.12): the split of
+    // a long run, not the first.
     if (c.threads > 1 && (o.scheme == "owned" || c.sim->team_scheme_chosen() == bdem::ForceScheme::owned)) {
       c.sim->run(bdem::ConcreteSimulation::owned_rebalance_interval);
       c.warm_steps += bdem::ConcreteSimulation::owned_rebalance_interval;

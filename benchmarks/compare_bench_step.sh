@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Whole-step time of this tree's engine against an earlier commit's on the
-# same sample (docs/PERFORMANCE.md, section 2.9): bench_step of both, run
-# alternately ROUNDS times, each pinned to the same core (PIN, default
-# `taskset -c 0`: this VM's two cores do not always run at the same speed,
-# section 2.8); printed: each run's us per step, the medians and their ratio.
+# same sample (docs/archive/PERFORMANCE-history-2026-12-22.md, section
+# 2.9): bench_step of both, run alternately ROUNDS times, each pinned to
+# the same core (PIN, default `taskset -c 0`: this VM's two cores do not
+# always run at the same speed, section 2.8); printed: each run's us per
+# step, the medians and their ratio.
 # Usage: benchmarks/compare_bench_step.sh OLD_COMMIT ROUNDS [bench_step arguments...]
 #   e.g. benchmarks/compare_bench_step.sh d3d58cf 4 --scale 3.12 --steps 20 --repeat 3 --threads 1
 set -euo pipefail

@@ -34,7 +34,8 @@ json.dump(c, open(out, "w"), indent=1)
 PY
 
 # Both on the same core (PIN, default CPU 0): on a VM the two cores' speeds
-# differ by up to 1.3-1.5x for minutes at a time (docs/PERFORMANCE.md 2.8),
+# differ by up to 1.3-1.5x for minutes at a time
+# (docs/archive/PERFORMANCE-history-2026-12-22.md, 2.8),
 # which would otherwise decide the ratio of a round. PIN= (empty) unpins.
 pin=${PIN-taskset -c 0}
 command -v taskset > /dev/null || pin=

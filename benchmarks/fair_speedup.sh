@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The two-thread speed-up against the faster core (docs/PERFORMANCE.md,
-# 2.15 and 2.16): this VM's two cores do not always run at the same speed,
+# section 2): this VM's two cores do not always run at the same speed,
 # and an unpinned one-thread run that lands on the slower one makes any
 # team look good. Each round runs one thread pinned to cpu0, one pinned to
 # cpu1, then the team pinned one thread a core; the speed-up of a round is

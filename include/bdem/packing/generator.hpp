@@ -153,7 +153,8 @@ struct PackingSettings {
 // ASTM C31 asks of test cylinders), aggregates 5-10 mm diameter on the
 // Fuller curve at volume fraction 0.375, mortar radii 0.8-1.6 mm (mean
 // aggregate radius ~3x the mean mortar radius), total solid fraction 0.62:
-// about 3,600 particles, a few minutes of cyclic loading on two cores.
+// 3,296 particles with the default seed (the cost of its cyclic run:
+// docs/PERFORMANCE.md).
 template <class S = double>
 PackingSettings<S> default_packing_settings() {
   return PackingSettings<S>{};
