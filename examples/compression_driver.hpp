@@ -10,7 +10,9 @@
 // a failing run leaves the previous outputs in DIR as they were;
 // --resume DIR continues a stopped or killed run from its last checkpoint
 // with byte-identical outputs; numerical guards stop a blow-up.
-#include "json_config.hpp"
+#include <bdem/concrete/config_json.hpp>
+#include <bdem/concrete/options.hpp>
+#include <bdem/concrete/run_config.hpp>
 
 #include <bdem/calibrate/targets.hpp>
 #include <bdem/concrete.hpp>
@@ -51,285 +53,39 @@ namespace fs = std::filesystem;
 using bdem::CyclicDamageBond;
 using BondParams = CyclicDamageBond<double>::Params;
 
+using Json = bdem::config::Json;
+using bdem::config::read_json;
+using RunConfig = bdem::CompressionRunConfig;
+using Options = bdem::CompressionOptions;
+inline Options parse_options(int argc, char** argv, bool cyclic) {
+  return bdem::parse_compression_options(argc, argv, cyclic);
+}
+inline RunConfig run_config(const Options& o, bool cyclic, std::string* config_used = nullptr,
+                            bool verbose = true) {
+#if defined(BDEM_EXAMPLES_CONFIG_DIR)
+  const std::string shipped = std::string(BDEM_EXAMPLES_CONFIG_DIR) +
+                              (cyclic ? "/cyclic_default.json" : "/monotonic_default.json");
+#else
+  const std::string shipped;
+#endif
+  return bdem::compression_run_config(o, cyclic, shipped, config_used, verbose);
+}
+inline void read_config(const std::string& path, RunConfig& c) { bdem::read_compression_config(path, c); }
+inline Json config_json(const RunConfig& c, bool cyclic, const std::vector<double>& multiples, double sigma_min,
+                        double final_strain) {
+  return bdem::compression_config_json(c, cyclic, multiples, sigma_min, final_strain);
+}
+using bdem::load_packing;
+using bdem::sample_json;
+using bdem::sample_line;
+using bdem::stored_config_json;
+inline bdem::ConcreteCompressionTest make_test(const RunConfig& cfg, const bdem::Packing<double>& packing,
+                                               const bdem::ConcreteParameters& model) {
+  return bdem::make_concrete_test(packing, model, cfg.protocol, cfg.run);
+}
+
 inline std::atomic<bool> stop_requested{false};
 extern "C" inline void on_signal(int) { stop_requested = true; }
-
-struct RunConfig {
-  std::string packing_file;            // empty: generate
-  std::string packing_preset = "default";
-  std::uint64_t packing_seed = 1;
-  double packing_diameter = 0, packing_height = 0;  // > 0: override the preset's cylinder
-  bdem::ConcreteParameters model;
-  // What the `run` keys set for the compression test (damping, strain
-  // rate, time step, output interval); the drivers' strain rate default is
-  // 0.1 /s.
-  bdem::CompressionTestSettings run = [] {
-    bdem::CompressionTestSettings t;
-    t.strain_rate = 0.1;
-    return t;
-  }();
-  bool vtk = true;
-  // Checkpoints (docs/RELIABILITY.md): every this many steps (0: not by
-  // steps) and every this many minutes of wall time (0: not by time); also
-  // on SIGINT/SIGTERM and at a guard trip.
-  long checkpoint_every = 0;
-  double checkpoint_minutes = 10;
-  // Guard: a particle that moves more than this fraction of its radius in
-  // one step stops the run (0: off).
-  double guard_max_move = 0.5;
-  double eps_c = 0.0022;               // nominal strain at peak: protocol and VTK frames
-  bdem::Protocol protocol;
-  std::string config_text;             // the parameter file as read, for the summary
-};
-
-inline BondParams read_bond(ConfigSection s, BondParams p) {
-  p.E_b = s.number("E_b", p.E_b, positive());
-  p.alpha = s.number("alpha", p.alpha, positive());
-  p.sigma_t = s.number("sigma_t", p.sigma_t, positive());
-  p.tension_softening = s.number("tension_softening", p.tension_softening, positive());
-  p.sigma_c = s.number("sigma_c", p.sigma_c, positive());
-  p.compression_softening = s.number("compression_softening", p.compression_softening, positive());
-  p.rho_c = s.number("rho_c", p.rho_c, closed(0, 1));
-  p.cohesion = s.number("cohesion", p.cohesion, positive());
-  p.mu_b = s.number("mu_b", p.mu_b, non_negative());
-  p.shear_softening = s.number("shear_softening", p.shear_softening, positive());
-  p.mu_r = s.number("mu_r", p.mu_r, non_negative());
-  p.w_c = s.number("w_c", p.w_c, closed(0, 1));
-  p.compression_elastic_limit =
-      s.number("compression_elastic_limit", p.compression_elastic_limit, Range{0, 1, false, true});
-  p.compression_plastic_fraction =
-      s.number("compression_plastic_fraction", p.compression_plastic_fraction, closed(0, 1));
-  p.tension_residual_opening =
-      s.number("tension_residual_opening", p.tension_residual_opening, half_open(0, 1));
-  p.residual_compaction = s.number("residual_compaction", p.residual_compaction, non_negative());
-  p.crack_faces = s.boolean("crack_faces", p.crack_faces);
-  p.break_tolerance = s.number("break_tolerance", p.break_tolerance);
-  const std::string shape =
-      s.choice("softening", bdem::to_string(p.softening), {"linear", "exponential"});
-  p.softening = shape == "linear" ? bdem::SofteningShape::linear : bdem::SofteningShape::exponential;
-  return p;
-}
-
-inline bdem::LinearContact<double>::Params read_contact(ConfigSection s,
-                                                         bdem::LinearContact<double>::Params p) {
-  p.young = s.number("young", p.young, positive());
-  p.stiffness_ratio = s.number("stiffness_ratio", p.stiffness_ratio, non_negative());
-  p.friction = s.number("friction", p.friction, non_negative());
-  return p;
-}
-
-// Reads `path` over the defaults in `c`; relative file names in it are
-// relative to the file's folder.
-inline void read_config(const std::string& path, RunConfig& c) {
-  const Json json = read_json(path);
-  c.config_text = json.dump(2);
-  const fs::path base = fs::path(path).parent_path();
-  ConfigSection root(json, path, "");
-  {
-    auto s = root.section("packing");
-    c.packing_file = s.text("file", c.packing_file);
-    if (!c.packing_file.empty() && fs::path(c.packing_file).is_relative())
-      c.packing_file = (base / c.packing_file).string();
-    c.packing_preset = s.choice("preset", c.packing_preset, {"default", "paper"});
-    c.packing_seed = std::uint64_t(s.integer("seed", long(c.packing_seed), 0, LONG_MAX));
-    c.packing_diameter = s.number("diameter", c.packing_diameter, non_negative());
-    c.packing_height = s.number("height", c.packing_height, non_negative());
-    if ((c.packing_diameter > 0) != (c.packing_height > 0))
-      s.fail("diameter", "both diameter and height (> 0) to override the preset's cylinder");
-  }
-  {
-    auto s = root.section("model");
-    c.model.mortar = read_bond(s.section("mortar"), c.model.mortar);
-    c.model.itz = read_bond(s.section("itz"), c.model.itz);
-    c.model.contact = read_contact(s.section("contact"), c.model.contact);
-    c.model.platen = read_contact(s.section("platen"), c.model.platen);
-    c.model.bonding.gamma = s.number("gamma", c.model.bonding.gamma, positive());
-    c.model.bonding.lambda_b = s.number("lambda_b", c.model.bonding.lambda_b, positive());
-    c.model.aggregate_density = s.number("aggregate_density", c.model.aggregate_density, positive());
-    c.model.mortar_density = s.number("mortar_density", c.model.mortar_density, positive());
-    auto caps = s.section("caps");
-    c.model.caps.depth = caps.number("depth", c.model.caps.depth, non_negative());
-    c.model.caps.strength_factor = caps.number("strength_factor", c.model.caps.strength_factor, Range{1});
-  }
-  {
-    auto s = root.section("run");
-    c.run.damping = s.number("damping", c.run.damping, half_open(0, 1));
-    c.run.mass_scaling = s.number("mass_scaling", c.run.mass_scaling, positive());
-    c.run.strain_rate = s.number("strain_rate", c.run.strain_rate, positive());
-    c.run.reversal_strain = s.number("reversal_strain", c.run.reversal_strain, Range{0, 0.1, true, true});
-    c.run.time_step_safety = s.number("time_step_safety", c.run.time_step_safety, Range{0, 1, false, true});
-    c.run.time_step_target = s.number("time_step_target", c.run.time_step_target, Range{0, 1, true, false});
-    c.run.adaptive_time_step = s.boolean("adaptive_time_step", c.run.adaptive_time_step);
-    c.run.output_every = std::uint64_t(s.integer("output_every", long(c.run.output_every), 1, LONG_MAX));
-    c.run.glue_depth = s.number("glue_depth", c.run.glue_depth, non_negative());
-    c.vtk = s.boolean("vtk", c.vtk);
-    c.checkpoint_every = s.integer("checkpoint_every", c.checkpoint_every);
-    if (c.checkpoint_every < 0) s.fail("checkpoint_every", "an integer >= 0 (steps; 0: off)");
-    c.checkpoint_minutes = s.number("checkpoint_minutes", c.checkpoint_minutes);
-    if (!(c.checkpoint_minutes >= 0) || !std::isfinite(c.checkpoint_minutes))
-      s.fail("checkpoint_minutes", "a number >= 0 (minutes; 0: off)");
-    c.guard_max_move = s.number("guard_max_move", c.guard_max_move);
-    if (!(c.guard_max_move >= 0) || !std::isfinite(c.guard_max_move))
-      s.fail("guard_max_move", "a number >= 0 (fraction of the radius; 0: off)");
-  }
-  {
-    auto s = root.section("protocol");
-    const std::string type = s.choice("type", c.protocol.segments.size() > 1 ? "cyclic" : "monotonic",
-                                      {"cyclic", "monotonic", "file", "tension", "tension_compression", "repeated"});
-    c.eps_c = s.number("eps_c", c.eps_c, positive());
-    if (type == "file") {
-      std::string file = s.text("file", "");
-      if (file.empty()) s.fail("file", "the protocol file name");
-      if (fs::path(file).is_relative()) file = (base / file).string();
-      c.protocol = bdem::Protocol::read(file);
-    } else if (type == "cyclic") {
-      const auto multiples = s.numbers("multiples", {0.5, 1.0, 1.5, 2.0, 2.5, 3.0});
-      const double sigma_min = s.number("sigma_min", 0.5e6, non_negative());
-      try {
-        c.protocol = bdem::Protocol::cyclic(c.eps_c, multiples, sigma_min);
-      } catch (const bdem::Error& e) {
-        s.fail("multiples", std::string("increasing multiples of eps_c below 0.5 / eps_c (") + e.what() + ")");
-      }
-    } else if (type == "tension") {  // final_strain: the tensile strain (> 0) of the pull
-      c.protocol = bdem::Protocol::direct_tension(s.number("final_strain", 1e-3, Range{0, 0.5, false, false}));
-    } else if (type == "tension_compression") {
-      c.protocol = bdem::Protocol::tension_compression(
-          s.number("tensile_strain", 1e-3, Range{0, 0.5, false, false}),
-          s.number("final_strain", 0.5 * c.eps_c, Range{0, 0.5, false, false}));
-    } else if (type == "repeated") {  // Karsan & Jirsa: cycles to multiple * eps_c
-      const double multiple = s.number("multiple", 0.8, Range{0, 0.5 / c.eps_c, false, false});
-      const long cycles = s.integer("cycles", 10, 1, 10000);
-      c.protocol = bdem::Protocol::repeated(c.eps_c, multiple, std::size_t(cycles),
-                                            s.number("sigma_min", 0.5e6, non_negative()));
-    } else {
-      c.protocol = bdem::Protocol::monotonic(s.number("final_strain", 3.0 * c.eps_c, Range{0, 0.5, false, false}));
-    }
-  }
-  try {
-    c.model.validate();  // what involves two keys (mu_r <= mu_b, ...)
-  } catch (const bdem::Error& e) {
-    throw bdem::Error(path + ": model: " + e.what());
-  }
-}
-
-inline Json bond_json(const BondParams& p) {
-  return Json{{"E_b", p.E_b}, {"alpha", p.alpha}, {"sigma_t", p.sigma_t},
-              {"tension_softening", p.tension_softening}, {"sigma_c", p.sigma_c},
-              {"compression_softening", p.compression_softening}, {"rho_c", p.rho_c},
-              {"cohesion", p.cohesion}, {"mu_b", p.mu_b}, {"shear_softening", p.shear_softening},
-              {"mu_r", p.mu_r}, {"w_c", p.w_c},
-              {"compression_elastic_limit", p.compression_elastic_limit},
-              {"compression_plastic_fraction", p.compression_plastic_fraction},
-              {"tension_residual_opening", p.tension_residual_opening},
-              {"residual_compaction", p.residual_compaction}, {"crack_faces", p.crack_faces},
-              {"softening", bdem::to_string(p.softening)}, {"break_tolerance", p.break_tolerance}};
-}
-inline Json contact_json(const bdem::LinearContact<double>::Params& p) {
-  return Json{{"young", p.young}, {"stiffness_ratio", p.stiffness_ratio}, {"friction", p.friction}};
-}
-
-// A parameter file that read_config reads back to `c` (protocol: cyclic
-// with the given multiples, or monotonic to final_strain).
-inline Json config_json(const RunConfig& c, bool cyclic, const std::vector<double>& multiples,
-                        double sigma_min, double final_strain) {
-  Json j;
-  j["packing"] = Json{{"preset", c.packing_preset}, {"seed", c.packing_seed}};
-  if (!c.packing_file.empty()) j["packing"]["file"] = c.packing_file;
-  if (c.packing_diameter > 0) {
-    j["packing"]["diameter"] = c.packing_diameter;
-    j["packing"]["height"] = c.packing_height;
-  }
-  j["model"] = Json{{"mortar", bond_json(c.model.mortar)}, {"itz", bond_json(c.model.itz)},
-                    {"contact", contact_json(c.model.contact)}, {"platen", contact_json(c.model.platen)},
-                    {"gamma", c.model.bonding.gamma}, {"lambda_b", c.model.bonding.lambda_b},
-                    {"aggregate_density", c.model.aggregate_density},
-                    {"mortar_density", c.model.mortar_density},
-                    {"caps", Json{{"depth", c.model.caps.depth},
-                                  {"strength_factor", c.model.caps.strength_factor}}}};
-  j["run"] = Json{{"damping", c.run.damping}, {"mass_scaling", c.run.mass_scaling},
-                  {"strain_rate", c.run.strain_rate}, {"reversal_strain", c.run.reversal_strain},
-                  {"time_step_safety", c.run.time_step_safety},
-                  {"time_step_target", c.run.time_step_target},
-                  {"adaptive_time_step", c.run.adaptive_time_step},
-                  {"output_every", c.run.output_every}, {"glue_depth", c.run.glue_depth}, {"vtk", c.vtk},
-                  {"checkpoint_every", c.checkpoint_every}, {"checkpoint_minutes", c.checkpoint_minutes},
-                  {"guard_max_move", c.guard_max_move}};
-  if (cyclic)
-    j["protocol"] = Json{{"type", "cyclic"}, {"eps_c", c.eps_c}, {"multiples", multiples}, {"sigma_min", sigma_min}};
-  else
-    j["protocol"] = Json{{"type", "monotonic"}, {"eps_c", c.eps_c}, {"final_strain", final_strain}};
-  return j;
-}
-
-struct Options {
-  std::string config, out = "out", packing;
-  int threads = 0;
-  bool paper = false;
-  std::string resume;  // --resume DIR: continue the run stopped in DIR
-  bool out_given = false;
-};
-
-inline void usage(const char* program, bool cyclic) {
-  std::printf(
-      "usage: %s [--config FILE.json] [--out DIR] [--threads N] [--packing FILE] [--preset paper]\n"
-      "       %s --resume DIR [--threads N]\n"
-      "  Runs a %s compression test of a concrete cylinder between rigid platens.\n"
-      "  --config   parameter file (JSON); default: examples/configs/%s_default.json\n"
-      "  --out      output folder (default: out); the run works in DIR/in_progress and\n"
-      "             replaces the outputs in DIR only when it ends or is stopped\n"
-      "  --threads  OpenMP threads (default: all)\n"
-      "  --packing  packing file (overrides the parameter file's sample)\n"
-      "  --preset paper  the full-size 100 x 200 mm sample, generated (overrides the parameter\n"
-      "             file's sample; hours of run time)\n"
-      "  --resume   continue the run stopped (Ctrl-C, kill, crash) in DIR from its last\n"
-      "             checkpoint, with the configuration stored there\n",
-      program, program, cyclic ? "cyclic" : "monotonic", cyclic ? "cyclic" : "monotonic");
-}
-
-inline Options parse_options(int argc, char** argv, bool cyclic) {
-  Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw bdem::Error("option " + a + ": expected a value after it");
-      return argv[++k];
-    };
-    if (a == "--config") o.config = value();
-    else if (a == "--out") {
-      o.out = value();
-      o.out_given = true;
-    } else if (a == "--packing") o.packing = value();
-    else if (a == "--resume") o.resume = value();
-    else if (a == "--threads") {
-      const std::string v = value();
-      const auto res = std::from_chars(v.data(), v.data() + v.size(), o.threads);
-      if (res.ec != std::errc() || res.ptr != v.data() + v.size() || o.threads < 1)
-        throw bdem::Error("option --threads = " + v + ": expected an integer >= 1");
-    } else if (a == "--preset") {
-      const std::string v = value();
-      if (v != "paper") throw bdem::Error("option --preset = " + v + ": expected 'paper'");
-      o.paper = true;
-    } else if (a == "--help" || a == "-h") {
-      usage(argv[0], cyclic);
-      std::exit(0);
-    } else {
-      throw bdem::Error("unknown option '" + a + "' (see --help)");
-    }
-  }
-  if (!o.packing.empty() && o.paper)
-    throw bdem::Error("options --packing " + o.packing +
-                      " and --preset paper: each chooses the sample; give one of them");
-  if (!o.resume.empty()) {
-    if (!o.config.empty() || !o.packing.empty() || o.paper)
-      throw bdem::Error("option --resume " + o.resume +
-                        ": continues with the configuration stored in the run folder; drop "
-                        "--config, --packing and --preset");
-    if (o.out_given && fs::path(o.out) != fs::path(o.resume))
-      throw bdem::Error("option --resume " + o.resume + ": the outputs stay in that folder; drop --out " + o.out);
-    o.out = o.resume;
-  }
-  return o;
-}
 
 // Fraction of the protocol done, for the ETA: segments count equally,
 // each by its own progress.
@@ -369,113 +125,6 @@ inline void write_gnuplot(const fs::path& out, bool cyclic) {
   } else {
     std::fprintf(stderr, "note: gnuplot not found; run 'gnuplot stress_strain.gp' in %s\n", out.c_str());
   }
-}
-
-// The command line's choice of sample over the parameter file's: --packing
-// FILE reads FILE; --preset paper generates the paper sample, dropping the
-// parameter file's packing file and cylinder override (the shipped
-// parameter files name the default sample's file, which would otherwise
-// be run instead).
-inline void apply_sample_options(const Options& o, RunConfig& c) {
-  if (!o.packing.empty()) c.packing_file = o.packing;
-  if (o.paper) {
-    c.packing_file.clear();
-    c.packing_preset = "paper";
-    c.packing_diameter = c.packing_height = 0;
-  }
-}
-
-// The configuration of a fresh run (not --resume): the built-in defaults
-// (the reference concrete, MODEL.md 7), the parameter file (--config, or
-// the shipped one), then the command line's sample. `config_used`: the
-// parameter file read, empty for none.
-inline RunConfig run_config(const Options& o, bool cyclic, std::string* config_used = nullptr,
-                            bool verbose = true) {
-  RunConfig cfg;
-  cfg.protocol = cyclic ? bdem::Protocol::cyclic(cfg.eps_c, {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}, 0.5e6)
-                        : bdem::Protocol::monotonic(3.0 * cfg.eps_c);
-  std::string config = o.config;
-#if defined(BDEM_EXAMPLES_CONFIG_DIR)
-  // The shipped, calibrated parameter file is the default.
-  if (config.empty()) {
-    const std::string shipped = std::string(BDEM_EXAMPLES_CONFIG_DIR) +
-                                (cyclic ? "/cyclic_default.json" : "/monotonic_default.json");
-    if (fs::exists(shipped)) config = shipped;
-  }
-#endif
-  if (!config.empty()) {
-    read_config(config, cfg);
-    if (verbose) std::printf("parameters: %s\n", config.c_str());
-  }
-  apply_sample_options(o, cfg);
-  if (config_used) *config_used = config;
-  return cfg;
-}
-
-// Which sample a run uses: its source (a file, or a preset generated from
-// a seed), the particle count per phase and the domain, for the summary.
-inline Json sample_json(const RunConfig& cfg, const bdem::Packing<double>& packing) {
-  Json j;
-  if (!cfg.packing_file.empty()) {
-    j["source"] = "file";
-    j["file"] = cfg.packing_file;
-  } else {
-    j["source"] = "preset";
-    j["preset"] = cfg.packing_preset;
-    j["seed"] = cfg.packing_seed;
-  }
-  j["particles"] = packing.size();
-  for (std::size_t k = 0; k < packing.phase_names.size(); ++k)
-    j["particles_" + packing.phase_names[k]] =
-        std::count(packing.phase.begin(), packing.phase.end(), bdem::PhaseId(k));
-  Json domain{{"kind", packing.domain.kind}};
-  for (const auto& [name, value] : packing.domain.parameters) domain[name] = value;
-  j["domain"] = domain;
-  return j;
-}
-
-// The same in one line: "file F" or "preset paper (generated, seed 1)",
-// the particle count and the domain in mm.
-inline std::string sample_line(const Json& sample) {
-  std::string line = sample.at("source") == "file"
-                         ? "file " + sample.at("file").get<std::string>()
-                         : "preset " + sample.at("preset").get<std::string>() + " (generated, seed " +
-                               std::to_string(sample.at("seed").get<std::uint64_t>()) + ")";
-  line += ", " + std::to_string(sample.at("particles").get<std::size_t>()) + " particles, " +
-          sample.at("domain").at("kind").get<std::string>();
-  for (const auto& [name, value] : sample.at("domain").items()) {
-    if (name == "kind") continue;
-    char number[64];
-    std::snprintf(number, sizeof number, " %s %.6g mm", name.c_str(), value.get<double>() * 1e3);
-    line += number;
-  }
-  return line;
-}
-
-// The packing a run uses: read from a file, or generated from the preset.
-inline bdem::Packing<double> load_packing(const RunConfig& cfg, bool verbose) {
-  if (!cfg.packing_file.empty()) {
-    auto packing = bdem::read_packing_text<double>(cfg.packing_file);
-    if (verbose) std::printf("packing: %s (%zu particles)\n", cfg.packing_file.c_str(), packing.size());
-    return packing;
-  }
-  auto settings = cfg.packing_preset == "paper" ? bdem::paper_packing_settings<double>()
-                                                : bdem::default_packing_settings<double>();
-  settings.seed = cfg.packing_seed;
-  if (cfg.packing_diameter > 0)
-    settings.domain = bdem::DomainSpec<double>::cylinder(cfg.packing_diameter, cfg.packing_height);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto packing = bdem::generate_packing(settings);
-  if (verbose)
-    std::printf("packing: generated the %s sample (seed %llu): %zu particles in %.1f s\n",
-                cfg.packing_preset.c_str(), (unsigned long long)cfg.packing_seed, packing.size(),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  return packing;
-}
-
-inline bdem::ConcreteCompressionTest make_test(const RunConfig& cfg, const bdem::Packing<double>& packing,
-                                               const bdem::ConcreteParameters& model) {
-  return bdem::make_concrete_test(packing, model, cfg.protocol, cfg.run);
 }
 
 // run_protocol with a progress line (ETA) every 2 s and Ctrl-C handling
@@ -564,15 +213,6 @@ inline void publish(const fs::path& work, const fs::path& out) {
   if (fs::exists(out / "vtk")) fs::rename(out / "vtk", old);
   fs::rename(fresh, out / "vtk");
   fs::remove_all(old, ec);
-}
-
-// The parameter file stored in the work folder: everything the run needs,
-// with the packing and the protocol as files beside it.
-inline Json stored_config_json(const RunConfig& cfg) {
-  Json j = config_json(cfg, false, {}, 0, 0);
-  j["packing"] = Json{{"file", "packing.txt"}};
-  j["protocol"] = Json{{"type", "file"}, {"file", "protocol.txt"}, {"eps_c", cfg.eps_c}};
-  return j;
 }
 
 // What the driver itself keeps between steps, in the checkpoint after the

@@ -1,10 +1,10 @@
 // libFuzzer target: the drivers' JSON parameter files: the parser with its
-// duplicate-key check (driver::parse_json_text) and the compression
-// drivers' reader (driver::read_config, through a file in a private
+// duplicate-key check (bdem::config::parse_json_text) and the compression
+// drivers' reader (bdem::read_compression_config, through a file in a private
 // temporary folder). Any input either reads or is refused with bdem::Error;
 // anything else (a JSON library exception escaping, a sanitizer report) is
 // a crash. See scripts/fuzz.sh.
-#include "compression_driver.hpp"
+#include <bdem/concrete/config_json.hpp>
 
 #include <cstdint>
 #include <cstdlib>
@@ -25,9 +25,9 @@ std::string private_folder() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string folder = private_folder();
   const std::string text(reinterpret_cast<const char*>(data), size);
-  driver::Json json;
+  bdem::config::Json json;
   try {
-    json = driver::parse_json_text(text, "fuzz.json");
+    json = bdem::config::parse_json_text(text, "fuzz.json");
   } catch (const bdem::Error&) {
     return 0;
   }
@@ -44,8 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!out) std::abort();
   }
   try {
-    driver::RunConfig c;
-    driver::read_config(path, c);
+    bdem::CompressionRunConfig c;
+    bdem::read_compression_config(path, c);
   } catch (const bdem::Error&) {
   }
   return 0;

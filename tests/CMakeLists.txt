@@ -28,11 +28,16 @@ if(BDEM_BUILD_EXAMPLES)
 endif()
 
 # Every public header compiles on its own: one object target and one CTest
-# per header, built on demand by the test.
+# per header, built on demand by the test. The *json* headers need
+# nlohmann-json (nothing else in the library does): skipped without it.
+find_package(nlohmann_json 3 QUIET)
 file(GLOB_RECURSE BDEM_HEADERS CONFIGURE_DEPENDS
      RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/bdem/*.hpp)
 foreach(header IN LISTS BDEM_HEADERS)
   if(NOT BDEM_HAS_CGAL AND header MATCHES "cgal")
+    continue()
+  endif()
+  if(NOT nlohmann_json_FOUND AND header MATCHES "json")
     continue()
   endif()
   string(REGEX REPLACE "[/.]" "_" target ${header})
@@ -42,6 +47,9 @@ foreach(header IN LISTS BDEM_HEADERS)
   configure_file(${src}.in ${src} COPYONLY)
   add_executable(${target} EXCLUDE_FROM_ALL ${src})
   target_link_libraries(${target} PRIVATE bdem::bdem bdem_dev_flags)
+  if(header MATCHES "json")
+    target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
+  endif()
   add_test(NAME ${target}
            COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ${target})
   set_tests_properties(${target} PROPERTIES LABELS header)

@@ -1,15 +1,16 @@
-// Command lines of the compression drivers (parse_options in
-// examples/compression_driver.hpp): malformed ones, one class per block,
-// each refused with a bdem::Error naming the option and what was expected;
-// and the sample a command line chooses over the shipped parameter file's
-// (run_config): --preset paper generates the paper sample and --packing F
-// reads F, though the shipped file names the default sample's file (which
-// --preset paper used to run instead, silently). Needs nlohmann_json (the
+// Command lines of the compression drivers (concrete/options.hpp):
+// malformed ones, one class per block, each refused with a bdem::Error
+// naming the option and what was expected; and the sample a command line
+// chooses over the shipped parameter file's (compression_run_config in
+// concrete/config_json.hpp): --preset paper generates the paper sample
+// and --packing F reads F, though the shipped file names the default
+// sample's file (which --preset paper used to run instead, silently). Needs nlohmann_json (the
 // driver reads JSON); without it: skipped (exit 77).
 #if __has_include(<nlohmann/json.hpp>)
 #include "check.hpp"
 
-#include "../examples/compression_driver.hpp"
+#include <bdem/concrete/config_json.hpp>
+#include <bdem/concrete/options.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -18,12 +19,12 @@
 
 namespace {
 
-driver::Options parse(std::vector<std::string> args) {
+bdem::CompressionOptions parse(std::vector<std::string> args) {
   args.insert(args.begin(), "cyclic_compression");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  return driver::parse_options(int(args.size()), argv.data(), true);
+  return bdem::parse_compression_options(int(args.size()), argv.data(), true);
 }
 
 }  // namespace
@@ -66,11 +67,13 @@ int main() {
       std::printf("  %s\n", shipped.c_str());
       const bool cyclic = name[0] == 'c';
       // The shipped file alone: its own sample file, the default sample.
-      const auto plain = driver::run_config(parse({"--config", shipped}), cyclic, nullptr, false);
+      const auto plain =
+          bdem::compression_run_config(parse({"--config", shipped}), cyclic, "", nullptr, false);
       CHECK(plain.packing_file.ends_with("default_packing.txt"));
       // --preset paper: generated from the paper preset, no file.
       std::string used;
-      const auto paper = driver::run_config(parse({"--config", shipped, "--preset", "paper"}), cyclic, &used, false);
+      const auto paper = bdem::compression_run_config(parse({"--config", shipped, "--preset", "paper"}),
+                                                      cyclic, "", &used, false);
       CHECK(paper.packing_file.empty());
       CHECK(paper.packing_preset == "paper");
       CHECK(paper.packing_diameter == 0 && paper.packing_height == 0);
@@ -79,7 +82,8 @@ int main() {
       CHECK(paper.model.mortar.sigma_t == plain.model.mortar.sigma_t);
       CHECK(paper.run.strain_rate == plain.run.strain_rate);
       // --packing F: F.
-      const auto file = driver::run_config(parse({"--config", shipped, "--packing", "mine.txt"}), cyclic, nullptr, false);
+      const auto file = bdem::compression_run_config(parse({"--config", shipped, "--packing", "mine.txt"}),
+                                                     cyclic, "", nullptr, false);
       CHECK(file.packing_file == "mine.txt");
     }
   }
@@ -91,17 +95,17 @@ int main() {
     p.position.assign(3, bdem::Vec3<double>::Zero());
     p.radius.assign(3, 1e-3);
     p.phase = {0, 1, 1};
-    driver::RunConfig c;
+    bdem::CompressionRunConfig c;
     c.packing_preset = "paper";
-    const auto j = driver::sample_json(c, p);
+    const auto j = bdem::sample_json(c, p);
     CHECK(j.at("source") == "preset" && j.at("preset") == "paper" && j.at("seed") == 1);
     CHECK(j.at("particles") == 3 && j.at("particles_aggregate") == 1 && j.at("particles_mortar") == 2);
     CHECK(j.at("domain").at("kind") == "cylinder" && j.at("domain").at("diameter") == 0.1);
-    const std::string line = driver::sample_line(j);
+    const std::string line = bdem::sample_line(j);
     std::printf("  %s\n", line.c_str());
     CHECK(line == "preset paper (generated, seed 1), 3 particles, cylinder diameter 100 mm height 200 mm");
     c.packing_file = "s.txt";
-    CHECK(driver::sample_line(driver::sample_json(c, p)).starts_with("file s.txt, 3 particles"));
+    CHECK(bdem::sample_line(bdem::sample_json(c, p)).starts_with("file s.txt, 3 particles"));
   }
   return check::report("test_input_cli");
 }

@@ -1,12 +1,12 @@
-// Malformed JSON parameter files of the drivers (examples/json_config.hpp
-// and the compression drivers' read_config), one class per block: each is
+// Malformed JSON parameter files of the drivers (io/json_config.hpp and
+// the concrete model's reader, concrete/config_json.hpp), one class per block: each is
 // refused with a bdem::Error naming the file and the line and column or the
 // key path, and saying what was expected. Needs nlohmann_json (header
 // only); without it the test is skipped (exit 77).
 #if __has_include(<nlohmann/json.hpp>)
 #include "check.hpp"
 
-#include "../examples/compression_driver.hpp"
+#include <bdem/concrete/config_json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -25,17 +25,17 @@ std::string write(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-driver::RunConfig read(const std::string& name, const std::string& text) {
-  driver::RunConfig c;
-  driver::read_config(write(name, text), c);
+bdem::CompressionRunConfig read(const std::string& name, const std::string& text) {
+  bdem::CompressionRunConfig c;
+  bdem::read_compression_config(write(name, text), c);
   return c;
 }
 
 }  // namespace
 
 int main() {
-  using driver::Json;
-  using driver::ConfigSection;
+  using bdem::config::Json;
+  using ConfigSection = bdem::config::Section;
 
   std::puts("a valid file with comments reads");
   {
@@ -45,9 +45,9 @@ int main() {
   }
   std::puts("missing file, directory");
   {
-    CHECK_THROWS_WITH(driver::read_json("no_such_dir/p.json"), "no_such_dir/p.json", "cannot be opened");
+    CHECK_THROWS_WITH(bdem::config::read_json("no_such_dir/p.json"), "no_such_dir/p.json", "cannot be opened");
     fs::create_directories(dir / "sub.json");
-    CHECK_THROWS_WITH(driver::read_json((dir / "sub.json").string()), "sub.json", "is a directory");
+    CHECK_THROWS_WITH(bdem::config::read_json((dir / "sub.json").string()), "sub.json", "is a directory");
   }
   std::puts("syntax error: file, line and column");
   {
@@ -62,7 +62,7 @@ int main() {
     CHECK_THROWS_WITH(read("overflow.json", "{\"run\":\n {\"damping\": 1e400}}"),
                       "overflow.json:2:14: not valid JSON", "number overflow", "'1e400'",
                       "within double range");
-    CHECK_THROWS_WITH(driver::parse_json_text("[-1e999]", "inline"), "inline:1:2:", "'-1e999'");
+    CHECK_THROWS_WITH(bdem::config::parse_json_text("[-1e999]", "inline"), "inline:1:2:", "'-1e999'");
   }
   std::puts("unknown key: its path, and the keys expected there");
   {
@@ -109,7 +109,7 @@ int main() {
                                         " \"run\": {\"glue_depth\": 0.002}}");
     CHECK(t.protocol.segments == (std::vector<bdem::Segment>{{SegmentKind::pull_to_strain, 2e-3}}));
     CHECK(t.run.glue_depth == 0.002);
-    CHECK(driver::config_json(t, false, {}, 0, 0.006)["run"]["glue_depth"] == 0.002);
+    CHECK(bdem::compression_config_json(t, false, {}, 0, 0.006)["run"]["glue_depth"] == 0.002);
     CHECK(read("tension_default.json", "{\"protocol\": {\"type\": \"tension\"}}").protocol.segments ==
           bdem::Protocol::direct_tension(1e-3).segments);
     CHECK(read("glue_default.json", "{}").run.glue_depth == 0);
@@ -135,7 +135,7 @@ int main() {
   {
     const auto c = read("caps.json", "{\"model\": {\"caps\": {\"depth\": 0.004, \"strength_factor\": 5}}}");
     CHECK(c.model.caps.depth == 0.004 && c.model.caps.strength_factor == 5);
-    const auto back = driver::config_json(c, false, {}, 0, 0.006);
+    const auto back = bdem::compression_config_json(c, false, {}, 0, 0.006);
     CHECK(back["model"]["caps"]["depth"] == 0.004 && back["model"]["caps"]["strength_factor"] == 5.0);
     const auto d = read("caps_default.json", "{\"model\": {}}");
     CHECK(d.model.caps.depth == 0 && !d.model.caps.enabled());
@@ -175,21 +175,21 @@ int main() {
   std::puts("range checks of the reader itself: the file, the key path, the value, the interval");
   {
     const std::string name = "range.json";
-    const Json j = driver::parse_json_text(
+    const Json j = bdem::config::parse_json_text(
         "{\"contact\": {\"young\": -1e9, \"friction\": -0.1}, \"gamma\": 0, \"damping\": 1.0, "
         "\"every\": -2}",
         name);
     ConfigSection root(j, name, "");
     auto contact = root.section("contact");
-    CHECK_THROWS_WITH(contact.number("young", 1e9, driver::positive()),
+    CHECK_THROWS_WITH(contact.number("young", 1e9, bdem::config::positive()),
                       "range.json: key 'contact.young' = -1000000000: expected a number in (0, inf)");
-    CHECK_THROWS_WITH(contact.number("friction", 0.5, driver::non_negative()),
+    CHECK_THROWS_WITH(contact.number("friction", 0.5, bdem::config::non_negative()),
                       "key 'contact.friction' = -0.10000000000000001", "[0, inf)");
-    CHECK_THROWS_WITH(root.number("gamma", 0.3, driver::positive()), "key 'gamma' = 0", "(0, inf)");
-    CHECK_THROWS_WITH(root.number("damping", 0.3, driver::half_open(0, 1)), "key 'damping' = 1",
+    CHECK_THROWS_WITH(root.number("gamma", 0.3, bdem::config::positive()), "key 'gamma' = 0", "(0, inf)");
+    CHECK_THROWS_WITH(root.number("damping", 0.3, bdem::config::half_open(0, 1)), "key 'damping' = 1",
                       "a number in [0, 1)");
     CHECK_THROWS_WITH(root.integer("every", 1, 1, 1000000), "key 'every' = -2", "an integer in [1, 1000000]");
-    CHECK(root.number("absent", 0.25, driver::half_open(0, 1)) == 0.25);
+    CHECK(root.number("absent", 0.25, bdem::config::half_open(0, 1)) == 0.25);
   }
   std::puts("protocol file named by the parameter file: missing, malformed");
   {
@@ -205,7 +205,7 @@ int main() {
   {
     const auto c = read("packing.json", "{\"packing\": {\"file\": \"missing_packing.txt\"}}");
     CHECK(check::contains(c.packing_file, "test_input_config.d"));
-    CHECK_THROWS_WITH(driver::load_packing(c, false), "test_input_config.d", "missing_packing.txt",
+    CHECK_THROWS_WITH(bdem::load_packing(c, false), "test_input_config.d", "missing_packing.txt",
                       "cannot open for reading");
   }
   std::puts("the shipped parameter files read");
@@ -213,8 +213,8 @@ int main() {
   if (fs::is_directory(configs))
     for (const auto& e : fs::directory_iterator(configs))
       if (e.path().extension() == ".json") {
-        driver::RunConfig c;
-        driver::read_config(e.path().string(), c);
+        bdem::CompressionRunConfig c;
+        bdem::read_compression_config(e.path().string(), c);
         std::printf("  %s: %zu protocol segments\n", e.path().filename().c_str(), c.protocol.segments.size());
       }
   fs::remove_all(dir);

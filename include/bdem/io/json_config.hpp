@@ -1,6 +1,7 @@
 #pragma once
-// Reading the drivers' JSON parameter files (nlohmann_json, a Debian
-// package; the library itself does not depend on it). Every key is checked:
+// Reading JSON parameter files, key by key. Needs nlohmann-json (link
+// nlohmann_json::nlohmann_json): only the headers named *json* do; the
+// rest of the library does not depend on it. Every key is checked:
 // an unknown key, a key given twice, a wrong type or a value out of range is
 // a bdem::Error that names the file and the key path and says what was
 // expected; a syntax error names the file, line and column.
@@ -19,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace driver {
+namespace bdem::config {
 
 using Json = nlohmann::json;
 
@@ -53,13 +54,13 @@ inline Range non_negative() { return {0, std::numeric_limits<double>::infinity()
 inline Range closed(double lo, double hi) { return {lo, hi, true, true}; }
 inline Range half_open(double lo, double hi) { return {lo, hi, true, false}; }  // [lo, hi)
 
-class ConfigSection {
+class Section {
 public:
-  ConfigSection(const Json& value, std::string file, std::string path)
+  Section(const Json& value, std::string file, std::string path)
       : value_(value), file_(std::move(file)), path_(std::move(path)) {
     if (!value_.is_object()) fail("", "an object { ... }, found " + type_name(value_));
   }
-  ~ConfigSection() noexcept(false) {
+  ~Section() noexcept(false) {
     if (std::uncaught_exceptions() == 0) check_unknown();
   }
 
@@ -131,10 +132,10 @@ public:
     }
     return out;
   }
-  ConfigSection section(const std::string& key) {
+  Section section(const std::string& key) {
     used_.insert(key);
     static const Json empty = Json::object();
-    return ConfigSection(value_.contains(key) ? value_.at(key) : empty, file_, where(key));
+    return Section(value_.contains(key) ? value_.at(key) : empty, file_, where(key));
   }
   const std::string& file() const { return file_; }
 
@@ -268,4 +269,4 @@ inline Json read_json(const std::string& path) {
   return parse_json_text(text, path);
 }
 
-}  // namespace driver
+}  // namespace bdem::config
