@@ -65,6 +65,28 @@ bool same_pairs(const PairList& want, const PairList& got, const std::string& la
   return false;
 }
 
+// The pairs in both rows: row i lists every j paired with i, ascending.
+PairList both_rows(const PairList& half) {
+  PairList full;
+  const std::size_t n = half.rows();
+  full.offsets.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (auto k = half.offsets[i]; k < half.offsets[i + 1]; ++k) {
+      ++full.offsets[i + 1];
+      ++full.offsets[half.neighbours[k] + 1];
+    }
+  for (std::size_t i = 0; i < n; ++i) full.offsets[i + 1] += full.offsets[i];
+  full.neighbours.resize(2 * half.size());
+  std::vector<bdem::Index> at(full.offsets.begin(), full.offsets.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)  // j < i first (ascending i), then the row's own j > i
+    for (auto k = half.offsets[i]; k < half.offsets[i + 1]; ++k)
+      full.neighbours[at[half.neighbours[k]]++] = bdem::Index(i);
+  for (std::size_t i = 0; i < n; ++i)
+    for (auto k = half.offsets[i]; k < half.offsets[i + 1]; ++k)
+      full.neighbours[at[i]++] = half.neighbours[k];
+  return full;
+}
+
 template <class S, class Search>
 void check(Search& search, const std::string& backend, const Cloud<S>& c, S scale, S margin,
            const PairList& want) {
@@ -76,6 +98,15 @@ void check(Search& search, const std::string& backend, const Cloud<S>& c, S scal
                             ", scale = " + std::to_string(double(scale)) +
                             ", margin = " + std::to_string(double(margin)) + ")";
   if (!same_pairs(want, got, label)) ++failures;
+  // The grid's both-rows listing (the packing's relaxation lists).
+  if constexpr (requires { search.find_all_pairs(c.x, c.r, scale, margin, got.offsets, got.neighbours); }) {
+    PairList all;
+    all.offsets.assign(3, 5);  // stale content must be overwritten
+    all.neighbours.assign(4, 1);
+    search.find_all_pairs(std::span<const Vec3<S>>(c.x), std::span<const S>(c.r), scale, margin,
+                          all.offsets, all.neighbours);
+    if (!same_pairs(both_rows(want), all, label + ", both rows")) ++failures;
+  }
   if constexpr (requires { search.level_count(); }) {
     most_levels = std::max(most_levels, search.level_count());
     for (std::size_t l = 0; l < search.level_count(); ++l)

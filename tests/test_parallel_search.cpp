@@ -15,6 +15,7 @@
 #include <bdem/search/brute_force.hpp>
 #include <bdem/search/cell_grid.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -57,7 +58,20 @@ void grid_equals_brute_force() {
       PairList got;
       grid.find_pairs(x, r, scale, margin, got);
       grid.find_pairs(x, r, scale, margin, got);  // buffers reused
+      // Both rows (the packing's relaxation lists): row i holds j iff {i, j}
+      // is a pair, ascending, whatever the thread count.
+      std::vector<Index> all_offsets, all;
+      grid.find_all_pairs(x, r, scale, margin, all_offsets, all);
       set_threads(1);
+      std::size_t misplaced = all.size() == 2 * want.size() ? 0 : 1;
+      for (std::size_t i = 0; i + 1 < all_offsets.size() && misplaced == 0; ++i)
+        for (Index k = all_offsets[i]; k < all_offsets[i + 1]; ++k) {
+          const Index j = all[k], lo = std::min(Index(i), j), hi = std::max(Index(i), j);
+          misplaced += !std::binary_search(want.neighbours.begin() + want.offsets[lo],
+                                           want.neighbours.begin() + want.offsets[lo + 1], hi);
+          if (k > all_offsets[i]) misplaced += all[k - 1] >= j;
+        }
+      CHECK(all_offsets.size() == x.size() + 1 && misplaced == 0);
       std::printf("  scale %.2f margin %.3g: %zu pairs, grid on %d thread(s) %s (%zu levels)\n", scale,
                   margin, want.size(), threads, got == want ? "equal" : "DIFFERENT", grid.level_count());
       CHECK(got == want);

@@ -38,6 +38,7 @@
 #include <bdem/packing/packing.hpp>
 #include <bdem/packing/random.hpp>
 #include <bdem/packing/sphere_grid.hpp>
+#include <bdem/search/cell_grid.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -425,7 +426,7 @@ Packing<S> generate_packing(const PackingSettings<S>& settings, PackingReport<S>
   std::vector<S> worst_of(n, S(0));
   std::vector<std::uint8_t> near_wall(n, 0);
   std::vector<Index> offsets, neighbours;
-  SphereGrid<S> grid;
+  CellGridSearch<S> grid;
   const S s_final = S(1) + ds.final_overshoot;
   const S final_tolerance = ds.final_overshoot / 2;
   const S headroom = S(0.02);
@@ -446,9 +447,8 @@ Packing<S> generate_packing(const PackingSettings<S>& settings, PackingReport<S>
       s_build = s;
       skin = ds.skin * s * r_smallest;
       for (std::size_t i = 0; i < n; ++i) x[i] = body[i].x;
-      grid.build(std::span<const Vec3<S>>(x), std::span<const S>(radius), s_build * (1 + headroom),
-                 skin);
-      grid.full_lists(offsets, neighbours);
+      grid.find_all_pairs(std::span<const Vec3<S>>(x), std::span<const S>(radius),
+                          s_build * (1 + headroom), skin, offsets, neighbours);
       for (std::size_t i = 0; i < n; ++i)
         near_wall[i] = domain->clearance(x[i]) < s_build * (1 + headroom) * radius[i] + skin;
       x_build = x;

@@ -10,7 +10,7 @@
 #include <bdem/packing/domain.hpp>
 #include <bdem/packing/grading.hpp>
 #include <bdem/packing/packing.hpp>
-#include <bdem/packing/sphere_grid.hpp>
+#include <bdem/search/cell_grid.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -131,12 +131,11 @@ PackingStatistics<S> packing_statistics(const Packing<S>& packing,
 
   // Overlaps and touching neighbours.
   if (packing.size() > 1) {
-    SphereGrid<S> grid;
+    CellGridSearch<S> grid;
     S rmin = *std::min_element(packing.radius.begin(), packing.radius.end());
-    grid.build(std::span<const Vec3<S>>(packing.position), std::span<const S>(packing.radius), S(1),
-               contact_gap * rmin);
     PairList pairs;
-    grid.half_pairs(pairs);
+    grid.find_pairs(std::span<const Vec3<S>>(packing.position), std::span<const S>(packing.radius),
+                    S(1), contact_gap * rmin, pairs);
     st.max_overlap = -std::numeric_limits<S>::max();
     std::vector<std::size_t> touching(packing.size(), 0);
     for (std::size_t i = 0; i < pairs.rows(); ++i)
