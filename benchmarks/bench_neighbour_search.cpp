@@ -12,6 +12,15 @@
 //
 // Searches: bonding (Eq. 1, scale 1 + gamma = 1.1, margin 0) for every
 // backend; contact candidates (scale 1, Verlet skin 0.1 mm) for the grid.
+//
+// --packing FILE (repeatable) adds a packing file written by make_packing,
+// in its own (Morton) order, searched by the grid and the CGAL kd-tree:
+// eq1/ (the bonding candidates of Eq. 1, scale 1 + gamma with --gamma G,
+// default 0.5 as the shipped configs) and relax/ (the packing generator's
+// relaxation lists at full size: scale 1.02, margin the smallest radius).
+//   bench_neighbour_search [--packing FILE]... [--gamma G] [benchmark flags]
+#include <bdem/io/packing_text.hpp>
+#include <bdem/packing/domain.hpp>
 #include <bdem/search/brute_force.hpp>
 #include <bdem/search/cell_grid.hpp>
 #ifdef BDEM_HAS_CGAL
@@ -25,6 +34,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <random>
@@ -155,8 +167,7 @@ const Packing& packing(std::size_t n, bool shuffled) {
 }
 
 template <class Search>
-void run(benchmark::State& state, bool shuffled, double scale, double margin) {
-  const Packing& p = packing(std::size_t(state.range(0)), shuffled);
+void run_on(benchmark::State& state, const Packing& p, double scale, double margin) {
   Search search;
   bdem::PairList pairs;
   const std::span<const Vec3<double>> x(p.x);
@@ -174,6 +185,23 @@ void run(benchmark::State& state, bool shuffled, double scale, double margin) {
   state.counters["solid_fraction"] = p.solid_fraction;
 }
 
+template <class Search>
+void run(benchmark::State& state, bool shuffled, double scale, double margin) {
+  run_on<Search>(state, packing(std::size_t(state.range(0)), shuffled), scale, margin);
+}
+
+Packing read_file(const std::string& path) {
+  const auto f = bdem::read_packing_text<double>(path);
+  Packing p;
+  p.x.assign(f.position.begin(), f.position.end());
+  p.r.assign(f.radius.begin(), f.radius.end());
+  double solid = 0;
+  for (double r : p.r) solid += 4.0 / 3.0 * 3.141592653589793 * r * r * r;
+  p.solid_fraction = solid / bdem::make_domain(f.domain)->volume();
+  for (auto ph : f.phase) p.aggregates += f.phase_names[ph] == "aggregate";
+  return p;
+}
+
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -185,6 +213,46 @@ std::string cpu_model() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Our own options first; the rest goes to Google Benchmark.
+  std::vector<std::string> files;
+  double gamma = 0.5;
+  {
+    int kept = 1;
+    for (int a = 1; a < argc; ++a) {
+      if (std::strcmp(argv[a], "--packing") == 0 && a + 1 < argc) {
+        files.push_back(argv[++a]);
+      } else if (std::strcmp(argv[a], "--gamma") == 0 && a + 1 < argc) {
+        gamma = std::stod(argv[++a]);
+      } else {
+        argv[kept++] = argv[a];
+      }
+    }
+    argc = kept;
+  }
+  static std::deque<Packing> from_files;  // stable addresses for the lambdas
+  for (const auto& f : files) {
+    const Packing& p = from_files.emplace_back(read_file(f));
+    const std::string name = f.substr(f.find_last_of('/') + 1) + "/" + std::to_string(p.x.size());
+    const double rmin = *std::min_element(p.r.begin(), p.r.end());
+    std::printf("packing %s: %zu particles (%zu aggregates), solid fraction %.4f\n", f.c_str(),
+                p.x.size(), p.aggregates, p.solid_fraction);
+    benchmark::RegisterBenchmark(("eq1/CellGridSearch/" + name).c_str(), [&p, gamma](benchmark::State& s) {
+      run_on<bdem::CellGridSearch<double>>(s, p, 1 + gamma, 0.0);
+    })->Unit(benchmark::kMillisecond)->UseRealTime();
+#ifdef BDEM_HAS_CGAL
+    benchmark::RegisterBenchmark(("eq1/CgalKdTreeSearch/" + name).c_str(), [&p, gamma](benchmark::State& s) {
+      run_on<bdem::CgalKdTreeSearch<double>>(s, p, 1 + gamma, 0.0);
+    })->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
+    benchmark::RegisterBenchmark(("relax/CellGridSearch/" + name).c_str(), [&p, rmin](benchmark::State& s) {
+      run_on<bdem::CellGridSearch<double>>(s, p, 1.02, rmin);
+    })->Unit(benchmark::kMillisecond)->UseRealTime();
+#ifdef BDEM_HAS_CGAL
+    benchmark::RegisterBenchmark(("relax/CgalKdTreeSearch/" + name).c_str(), [&p, rmin](benchmark::State& s) {
+      run_on<bdem::CgalKdTreeSearch<double>>(s, p, 1.02, rmin);
+    })->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
+  }
   const double bond_scale = 1.1, skin = 0.1e-3;
   const std::vector<std::int64_t> sizes{1000, 10000, 100000, 1000000};
   for (auto n : sizes) {
@@ -226,6 +294,7 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("packing",
                               "aggregates r 5-10 mm (RSA, 30 % vol) + mortar r 0.5-1 mm on a "
                               "jittered 1.5 mm lattice, shuffled order unless 'sorted'");
+  benchmark::AddCustomContext("eq1_gamma", std::to_string(gamma));
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

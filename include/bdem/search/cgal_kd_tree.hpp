@@ -1,6 +1,8 @@
 #pragma once
 // Neighbour search with CGAL's kd-tree (Spatial_searching: Kd_tree and
-// Fuzzy_sphere range queries), used by packing and bonding.
+// Fuzzy_sphere range queries): a second exact backend, where CGAL is found
+// (BDEM_HAS_CGAL). The library itself uses CellGridSearch for bonding and
+// packing, which measured faster for both (docs/PERFORMANCE-search.md).
 //
 // The tree stores particle indices and reads the coordinates from the
 // caller's positions through a small search-traits class (the role of
@@ -14,9 +16,8 @@
 // radius is widened by a few ulps and every hit is filtered by
 // within_range(), so the pair set equals BruteForceSearch's.
 //
-// The tree is rebuilt on every call (CGAL allocates its nodes); this
-// backend is meant for one-off searches such as bonding, CellGridSearch for
-// repeated Verlet rebuilds.
+// The tree is rebuilt on every call (CGAL allocates its nodes), so it fits
+// one-off searches such as bonding better than repeated Verlet rebuilds.
 #include <bdem/core/error.hpp>
 #include <bdem/search/concepts.hpp>
 
