@@ -7,6 +7,10 @@ packages=(build-essential cmake libeigen3-dev libcgal-dev libbenchmark-dev
           clang-14 libclang-rt-14-dev)
 # clang-14 and libclang-rt-14-dev (libclang_rt.fuzzer, the clang sanitizer
 # runtimes: only recommended by clang-14) are for scripts/fuzz.sh.
+# `install-deps.sh lammps` adds what lmp_bdem needs (scripts/test-lammps.sh).
+if [ "${1:-}" = lammps ]; then
+  packages+=(lammps liblammps-dev libfmt-dev libopenmpi-dev openmpi-bin)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

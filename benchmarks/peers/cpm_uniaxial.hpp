@@ -206,6 +206,8 @@ public:
 
   double length0() const { return length0_; }
   double speed() const { return speed_; }
+  const std::vector<Index>& bottom() const { return bottom_; }
+  const std::vector<Index>& top() const { return top_; }
   std::size_t bottom_count() const { return bottom_.size(); }
   std::size_t top_count() const { return top_.size(); }
   Index bottom_reference() const { return bottom_.front(); }
