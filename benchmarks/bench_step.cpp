@@ -165,7 +165,7 @@ struct Case {
 };
 
 Case make_case(const Options& o, const bdem::Packing<double>& packing, int threads) {
-  // As examples/compression_driver.hpp: damping 0.3, safety 0.3, the
+  // As the compression drivers (CompressionRunConfig): damping 0.3, safety 0.3, the
   // model's default laws with the bonding range of the default config.
   bdem::ConcreteParameters model;
   model.bonding.gamma = o.gamma;

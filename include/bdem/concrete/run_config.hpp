@@ -9,10 +9,12 @@
 #include <bdem/packing/generator.hpp>
 #include <bdem/rig/compression_test.hpp>
 #include <bdem/rig/protocol.hpp>
+#include <bdem/run/run_folder.hpp>
 
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace bdem {
@@ -64,6 +66,15 @@ inline Packing<double> load_packing(const CompressionRunConfig& cfg, bool verbos
                 cfg.packing_preset.c_str(), (unsigned long long)cfg.packing_seed, packing.size(),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return packing;
+}
+
+// The run folder of a compression run (run/run_folder.hpp): the outputs a
+// publish puts in DIR, and the restart files that stay in DIR/in_progress.
+inline RunFolder compression_run_folder(const std::filesystem::path& out) {
+  return RunFolder(out,
+                   {"curve.csv", "cycles.csv", "crack_events.csv", "summary.json", "series.pvd", "protocol.txt",
+                    "stress_strain.gp", "stress_strain.png", "vtk", "vtk.new", "vtk.old"},
+                   {"run_config.json", "packing.txt", "checkpoint.bin", "checkpoint_at_failure.bin", "source.json"});
 }
 
 }  // namespace bdem

@@ -1,0 +1,81 @@
+#pragma once
+// The command line of the calibrate driver: --config START.json (required)
+// --out DIR, the targets (--E --nu --f_c --eps_c), --tolerance, --max-runs,
+// --threads, --help. A malformed option is a bdem::Error naming it.
+#include <bdem/calibrate/targets.hpp>
+#include <bdem/core/error.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace bdem {
+
+struct CalibrateOptions {
+  std::string config, out = "out/calibration";
+  MonotonicTargets targets;
+  int max_runs = 6, threads = 0;
+  double tolerance = 0.05;
+};
+
+namespace detail {
+
+inline double number_option(const std::string& name, const std::string& v) {
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(v, &used);
+    if (used == v.size()) return x;
+  } catch (...) {
+  }
+  throw Error("option " + name + " = " + v + ": expected a number");
+}
+// A finite, positive value.
+inline double positive_option(const std::string& name, const std::string& v) {
+  const double x = number_option(name, v);
+  if (!std::isfinite(x) || x <= 0) throw Error("option " + name + " = " + v + ": expected a finite number > 0");
+  return x;
+}
+// A whole number >= lo (no fraction, no trailing characters, within int).
+inline int count_option(const std::string& name, const std::string& v, int lo) {
+  int x = 0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (r.ec != std::errc() || r.ptr != v.data() + v.size() || x < lo)
+    throw Error("option " + name + " = " + v + ": expected a whole number >= " + std::to_string(lo));
+  return x;
+}
+
+}  // namespace detail
+
+// --help prints the usage and exits.
+inline CalibrateOptions parse_calibrate_options(int argc, char** argv) {
+  CalibrateOptions o;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= argc) throw Error("option " + a + ": expected a value after it");
+      return argv[++k];
+    };
+    if (a == "--config") o.config = value();
+    else if (a == "--out") o.out = value();
+    else if (a == "--E") o.targets.E = detail::positive_option(a, value());
+    else if (a == "--nu") o.targets.nu = detail::positive_option(a, value());
+    else if (a == "--f_c") o.targets.f_c = detail::positive_option(a, value());
+    else if (a == "--eps_c") o.targets.eps_c = detail::positive_option(a, value());
+    else if (a == "--tolerance") o.tolerance = detail::positive_option(a, value());
+    else if (a == "--max-runs") o.max_runs = detail::count_option(a, value(), 1);
+    else if (a == "--threads") o.threads = detail::count_option(a, value(), 1);
+    else if (a == "--help" || a == "-h") {
+      std::printf("usage: %s --config START.json [--out DIR] [--E Pa] [--nu -] [--f_c Pa] [--eps_c -]\n"
+                  "          [--tolerance 0.05] [--max-runs 6] [--threads N]\n"
+                  "  Targets default to the reference concrete (MODEL.md 7): E 30 GPa, nu 0.2,\n"
+                  "  f_c 40 MPa, eps_c 0.0022, Popovics/Thorenfeldt descending branch.\n", argv[0]);
+      std::exit(0);
+    } else throw Error("unknown option '" + a + "' (see --help)");
+  }
+  if (o.config.empty()) throw Error("option --config: the start parameter file is required");
+  return o;
+}
+
+}  // namespace bdem

@@ -1,0 +1,64 @@
+#pragma once
+// What the calibrate driver reports (docs/RESULTS.md, "Calibration"): a
+// line per run, the direct tension targets of fib Model Code 2010 for the
+// target f_c (a check, not a fit), and the final table.
+#include <bdem/calibrate/calibration.hpp>
+#include <bdem/calibrate/targets.hpp>
+#include <bdem/rig/tension.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace bdem {
+
+// fib Model Code 2010 for the compressive strength f_c [Pa]: f_ctm = 0.3
+// (f_c - 8 MPa)^(2/3) [MPa], G_F = 73 f_c^0.18 [N/m] (f_c in MPa).
+struct TensionTargets {
+  double f_t = 0, G_F = 0;
+};
+inline TensionTargets fib2010_tension_targets(double f_c) {
+  const double fcm = f_c / 1e6;
+  return {0.3e6 * std::pow(std::max(fcm - 8, 0.0), 2.0 / 3.0), 73 * std::pow(fcm, 0.18)};
+}
+
+// After each calibration run.
+inline void print_calibration_run(const CalibrationRun& r) {
+  std::printf("  -> E %.3f GPa (%+.1f %%), f_c %.2f MPa (%+.1f %%), eps_c %.3e (%+.1f %%), "
+              "nu %.3f (alpha %.4g); sigma at 1.5/2/2.5/3 eps_c %+.1f/%+.1f/%+.1f/%+.1f %%, %.0f s\n",
+              r.response.E / 1e9, 100 * r.error_E, r.response.f_c / 1e6, 100 * r.error_f_c, r.response.eps_c,
+              100 * r.error_eps_c, r.response.nu, r.params.mortar.alpha, 100 * r.error_1_5, 100 * r.error_2,
+              100 * r.error_2_5, 100 * r.error_3, r.seconds);
+}
+
+inline double total_seconds(const CalibrationReport& report) {
+  double total = 0;
+  for (const auto& r : report.runs) total += r.seconds;
+  return total;
+}
+
+// The final table: the best run against the targets, and the direct tension.
+inline void print_calibration_summary(const CalibrationReport& report, const MonotonicTargets& targets,
+                                      const TensionResponse& tension, const TensionTargets& fib,
+                                      const std::filesystem::path& out) {
+  const auto& best = report.result();
+  std::printf("\ncalibration %s after %zu run(s), %.0f s; best run %zu:\n"
+              "  E     %.3f GPa  target %.3f  error %+.1f %%\n"
+              "  f_c   %.2f MPa  target %.2f  error %+.1f %%\n"
+              "  eps_c %.3e      target %.3e error %+.1f %%\n"
+              "  nu    %.3f      target %.3f (fitted through alpha = %.4g)\n"
+              "  sigma at 1.5, 2, 2.5, 3 eps_c: errors %+.1f, %+.1f, %+.1f, %+.1f %% (target curve)\n"
+              "  direct tension: f_t %.2f MPa (fib MC2010 %.2f, %+.1f %%), G_F %.1f N/m (fib MC2010 %.1f, "
+              "%+.1f %%)%s\n"
+              "wrote %s/calibrated.json and calibration_report.json\n",
+              report.converged ? "converged" : "did NOT converge", report.runs.size(), total_seconds(report),
+              report.best + 1, best.response.E / 1e9, targets.E / 1e9, 100 * best.error_E, best.response.f_c / 1e6,
+              targets.f_c / 1e6, 100 * best.error_f_c, best.response.eps_c, targets.eps_c, 100 * best.error_eps_c,
+              best.response.nu, targets.nu, best.params.mortar.alpha, 100 * best.error_1_5, 100 * best.error_2,
+              100 * best.error_2_5, 100 * best.error_3, tension.f_t / 1e6, fib.f_t / 1e6,
+              100 * (tension.f_t / fib.f_t - 1), tension.G_F, fib.G_F, 100 * (tension.G_F / fib.G_F - 1),
+              tension.softened ? "" : " (not softened to 1 % of f_t: a lower bound)", out.c_str());
+}
+
+}  // namespace bdem
