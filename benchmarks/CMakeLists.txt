@@ -19,6 +19,32 @@ foreach(src IN LISTS BDEM_BENCH_SOURCES)
   endif()
 endforeach()
 
+# Every benchmark runs at a tiny size under CTest (seconds; label smoke):
+# its exit status and the figures it prints (cmake/smoke_test.cmake), on
+# the 247-particle sample of tests/data/smoke where it reads a packing.
+if(BDEM_BUILD_TESTS)
+  include(${PROJECT_SOURCE_DIR}/cmake/BdemSmokeTest.cmake)
+  set(tiny ${PROJECT_SOURCE_DIR}/tests/data/smoke/tiny_packing.txt)
+  set(gbench_tiny --benchmark_min_time=0.01 --benchmark_format=json --benchmark_out=results.json)
+  if(TARGET bench_bond_kernels)
+    bdem_smoke_test(bench_bond_kernels_tiny 0 "results.json>\"items_per_second\"|results.json>bonds:1000/threads:1/"
+      $<TARGET_FILE:bench_bond_kernels> --benchmark_filter=bonds:1000/threads:1/ ${gbench_tiny})
+  endif()
+  if(TARGET bench_neighbour_search)
+    bdem_smoke_test(bench_neighbour_search_tiny 0
+      "results.json>eq1/CellGridSearch/tiny_packing.txt/|results.json>bonding/CellGridSearch/1000/"
+      $<TARGET_FILE:bench_neighbour_search> --packing ${tiny} --benchmark_filter=/1000/|tiny ${gbench_tiny})
+  endif()
+  bdem_smoke_test(bench_integrator_tiny 0 "stdout.txt>particles 1000 ns_per_particle"
+    $<TARGET_FILE:bench_integrator> 1000)
+  bdem_smoke_test(bench_packing_tiny 0 "stdout.txt>default sample (40 x 80 mm)|stdout.txt>us/(N ln N)"
+    $<TARGET_FILE:bench_packing> --sizes 1000 --no-paper --threads 1)
+  bdem_smoke_test(bench_quasi_static_tiny 0 "stdout.txt>uniform:4    steps x"
+    $<TARGET_FILE:bench_quasi_static> --packing ${tiny} --rate 5 --strain 1e-3 --configs uniform:1,uniform:4)
+  bdem_smoke_test(bench_step_tiny 0 "stdout.txt>particles 247 bonds "
+    $<TARGET_FILE:bench_step> --packing ${tiny} --steps 20 --repeat 1 --warmup 10 --threads 1)
+endif()
+
 # The YADE comparison driver (docs/PEERS.md), built only when asked:
 # cmake -DBDEM_BUILD_PEERS=ON, target bdem_cpm_compression.
 option(BDEM_BUILD_PEERS "Build the YADE comparison driver (benchmarks/peers)" OFF)

@@ -2,7 +2,7 @@
 // to the monotonic compression curve of the default sample
 // (docs/PERFORMANCE.md, "Fewer steps").
 //
-//   bench_quasi_static [--rate R] [--strain E] [--packing-cache DIR]
+//   bench_quasi_static [--rate R] [--strain E] [--packing-cache DIR] [--packing FILE]
 //                      [--configs LIST] [--curves FILE]
 //
 // Each configuration runs the same packing through the same rig (platens,
@@ -68,13 +68,15 @@ struct Result {
 int main(int argc, char** argv) try {
   double rate = 1.0, final_strain = 4e-3;
   std::string cache = ".", list = "uniform:1,uniform:4,uniform:16,target:2,target:4,adaptive", curves;
+  std::string packing_file;  // instead of the default sample (its cache)
   bench::Options args(argc, argv,
-                      "bench_quasi_static [--rate R] [--strain E] [--packing-cache DIR] "
+                      "bench_quasi_static [--rate R] [--strain E] [--packing-cache DIR] [--packing FILE] "
                       "[--configs uniform:F,target:F,adaptive,...] [--curves FILE]");
   while (args.next()) {
     if (args.is("--rate")) rate = args.number();
     else if (args.is("--strain")) final_strain = args.number();
     else if (args.is("--packing-cache")) cache = args.text();
+    else if (args.is("--packing")) packing_file = args.text();
     else if (args.is("--configs")) list = args.text();
     else if (args.is("--curves")) curves = args.text();
     else args.unknown();
@@ -96,7 +98,9 @@ int main(int argc, char** argv) try {
   namespace fs = std::filesystem;
   const fs::path file = fs::path(cache) / "bench_step_packing_scale1_seed1.txt";
   bdem::Packing<double> packing;
-  if (fs::exists(file)) {
+  if (!packing_file.empty()) {
+    packing = bdem::read_packing_text<double>(packing_file);
+  } else if (fs::exists(file)) {
     packing = bdem::read_packing_text<double>(file.string());
   } else {
     packing = bdem::generate_packing(bdem::default_packing_settings<double>());
@@ -190,7 +194,7 @@ int main(int argc, char** argv) try {
                 r.worst_qs);
     std::fflush(stdout);
   }
-  std::printf("# default sample %zu particles, strain rate %.3g /s to strain %.3g, damping 0.3, safety 0.3, "
+  std::printf("# sample %zu particles, strain rate %.3g /s to strain %.3g, damping 0.3, safety 0.3, "
               "%d thread(s), flags %s\n",
               packing.size(), rate, final_strain, threads, BDEM_CXX_FLAGS);
   const Result& ref = results.front();
