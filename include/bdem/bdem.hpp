@@ -1,5 +1,7 @@
 #pragma once
-// Umbrella header: the whole library.
+// Umbrella header: the whole library, but the headers named *json* (they
+// need nlohmann-json: io/json_config.hpp, concrete/config_json.hpp,
+// concrete/summary_json.hpp, calibrate/report_json.hpp).
 #include <bdem/core/bonds.hpp>
 #include <bdem/core/contacts.hpp>
 #include <bdem/core/error.hpp>
@@ -20,6 +22,7 @@
 #include <bdem/laws/single_bond_driver.hpp>
 #include <bdem/packing/bonding.hpp>
 #include <bdem/packing/generator.hpp>
+#include <bdem/packing/options.hpp>
 #include <bdem/packing/statistics.hpp>
 #include <bdem/io/csv.hpp>
 #include <bdem/io/packing_text.hpp>
@@ -39,4 +42,19 @@
 #include <bdem/rig/cycles.hpp>
 #include <bdem/rig/tension.hpp>
 #include <bdem/rig/protocol.hpp>
+#include <bdem/concrete/options.hpp>
+#include <bdem/concrete/run_config.hpp>
+#include <bdem/concrete/sample_counts.hpp>
+#include <bdem/run/checkpoint_schedule.hpp>
+#include <bdem/run/compression_run.hpp>
+#include <bdem/run/driver.hpp>
+#include <bdem/run/plot.hpp>
+#include <bdem/run/progress.hpp>
+#include <bdem/run/publish.hpp>
+#include <bdem/run/run_folder.hpp>
+#include <bdem/run/stop.hpp>
+#include <bdem/run/summary.hpp>
+#include <bdem/run/vtk_schedule.hpp>
 #include <bdem/calibrate/calibration.hpp>
+#include <bdem/calibrate/options.hpp>
+#include <bdem/calibrate/report.hpp>
