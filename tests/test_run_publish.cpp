@@ -9,6 +9,7 @@
 //    or exactly the new ones, before and after recovery (RunFolder::open);
 //  * the same with kills at random instants of a real publish of a few
 //    hundred files;
+//  * a file of the user's in the folder is in both;
 //  * open() refuses a folder that a publish must not replace.
 #include "check.hpp"
 
@@ -68,6 +69,7 @@ void set_up(const fs::path& out, int frames, std::size_t curve_bytes) {
   write(out / "curve.csv", "old curve\n");
   write(out / "summary.json", "{\"old\": 1}\n");
   write(out / "stress_strain.png", "old picture");  // the new run has none
+  write(out / "notes.txt", "the user's");            // not an output: carried over
   write(out / "vtk" / "0_initial_particles.vtu", "old frame 0");
   write(out / "vtk" / "7_final_particles.vtu", "old frame 7");
   const fs::path work = out / "in_progress";
@@ -91,6 +93,7 @@ Expected expected(const fs::path& out) {
     const std::string name = rel.substr(std::string("in_progress/").size());
     if (name != "run_config.json" && name != "checkpoint.bin" && !name.ends_with(".tmp")) e.new_outputs[name] = bytes;
   }
+  e.new_outputs["notes.txt"] = e.old_outputs.at("notes.txt");
   return e;
 }
 
@@ -229,9 +232,9 @@ int main() {
   {
     set_up(out, 1, 10);
     folder(out).open();
-    write(out / "notes.txt", "mine");
-    CHECK_THROWS_WITH(folder(out).open(), "holds 'notes.txt'", "not an output of this run");
-    fs::remove(out / "notes.txt");
+    fs::create_directories(out / "mine");
+    CHECK_THROWS_WITH(folder(out).open(), "holds 'mine'", "not a file nor an output of this run");
+    fs::remove(out / "mine");
     const fs::path cwd = fs::current_path();
     fs::current_path(out / "vtk");
     CHECK_THROWS_WITH(folder(out).open(), "is the current folder or holds it");

@@ -10,7 +10,8 @@
 // DIR and renamed into place in one step (run/publish.hpp), so a kill at
 // any instant leaves DIR with the old outputs or the new ones. A stopped
 // run's new DIR carries a copy of the work folder, for --resume; a
-// finished run's has none. A run that fails never publishes: DIR keeps the
+// finished run's has none; files of the user's in DIR (not outputs of a
+// run) are carried over. A run that fails never publishes: DIR keeps the
 // outputs of the run before.
 #include <bdem/core/error.hpp>
 #include <bdem/run/publish.hpp>
@@ -46,7 +47,9 @@ public:
 
   // Before anything is written: completes a publish that a kill stopped,
   // then refuses an `out` that a publish must not replace: the current
-  // folder or one above it, or a folder with entries other than a run's.
+  // folder or one above it, or a folder holding a folder (or a device, a
+  // socket...) that is not an output of a run. Files of the user's there
+  // are kept: a publish carries them into the new folder.
   void open() const {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -61,14 +64,7 @@ public:
                                     "replacing its whole folder: give a folder of its own");
       if (p == p.parent_path()) break;
     }
-    for (const auto& e : fs::directory_iterator(target)) {
-      const std::string name = e.path().filename().string();
-      if (name == work_name || name.ends_with(".tmp") ||
-          std::find(outputs_.begin(), outputs_.end(), name) != outputs_.end())
-        continue;
-      throw Error(out_.string() + ": holds '" + name + "', which is not an output of this run; a run "
-                  "publishes by replacing the whole folder: move it away or give another folder");
-    }
+    for (const auto& e : fs::directory_iterator(target)) check_entry(e);
   }
 
   // A file of the work folder that a resumed run needs.
@@ -103,7 +99,8 @@ public:
 
   // Replaces the outputs in `out` by those of the work folder: every file
   // but the restart files and temporaries, and the frames; with
-  // `keep_work` (a stopped run) a copy of the work folder too.
+  // `keep_work` (a stopped run) a copy of the work folder too. The files
+  // in `out` that are not outputs of a run (the user's) are carried over.
   void publish(bool keep_work, const PublishOptions& options = {}) const {
     namespace fs = std::filesystem;
     const fs::path target = publish_target();
@@ -129,6 +126,15 @@ public:
       }
       stage_frames(frames(), staged / work_name / frames_name, options);
     }
+    std::error_code ec;
+    if (fs::exists(target, ec))
+      for (const auto& e : fs::directory_iterator(target)) {
+        const std::string name = e.path().filename().string();
+        if (!check_entry(e) || fs::exists(fs::symlink_status(staged / name, ec))) continue;
+        if (e.is_symlink()) fs::copy_symlink(e.path(), staged / name);
+        else stage_file(e.path(), staged / name, true);
+        detail::publish_step(options, "kept " + name);
+      }
     swap_into_place(staged, target, options);
   }
 
@@ -138,6 +144,20 @@ private:
     std::error_code ec;
     const auto p = std::filesystem::weakly_canonical(std::filesystem::absolute(out_, ec), ec);
     return ec ? out_ : detail::publish_name(p);
+  }
+
+  // Whether an entry of `out` is the user's (not an output, the work
+  // folder or a temporary); refuses one that a publish cannot carry over.
+  bool check_entry(const std::filesystem::directory_entry& e) const {
+    const std::string name = e.path().filename().string();
+    if (name == work_name || name.ends_with(".tmp") ||
+        std::find(outputs_.begin(), outputs_.end(), name) != outputs_.end())
+      return false;
+    if (!e.is_symlink() && !e.is_regular_file())
+      throw Error(out_.string() + ": holds '" + name + "', which is not a file nor an output of this run; a "
+                  "run publishes by replacing the whole folder (files of yours are carried over, folders "
+                  "are not): move it away or give another folder");
+    return true;
   }
 
   static void stage_frames(const std::filesystem::path& from, const std::filesystem::path& to,
