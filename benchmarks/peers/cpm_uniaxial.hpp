@@ -145,12 +145,15 @@ inline std::vector<std::string> curve_columns() {
 
 // The strained end sets of YADE's UniaxialStrainer, as a Simulation
 // boundary plus the velocity update between steps (see the file comment).
-class UniaxialStrainerBoundary {
+// Any Simulation (the CPM model here, the concrete model for LAMMPS'
+// comparison in examples/lammps).
+template <class Sim>
+class StrainerBoundary {
 public:
   // `original`: the file index of each particle (after a reordering), so
   // that the end sets list the same particles in the same order as YADE's.
-  UniaxialStrainerBoundary(CpmSimulation& sim, const UniaxialSettings& s, double area,
-                           const std::vector<Index>* original = nullptr)
+  StrainerBoundary(Sim& sim, const UniaxialSettings& s, double area,
+                   const std::vector<Index>* original = nullptr)
       : sim_(sim), area_(area) {
     const auto& p = sim.particles();
     double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
@@ -182,14 +185,14 @@ public:
     length0_ = z_top0_ - z_bottom0_;
     require_positive(length0_, "strainer reference length");
     speed_ = s.strain_rate * length0_;  // compression positive: ends approach at this speed
-    sim.add_boundary([this](CpmSimulation& sm) { apply(sm); });
+    sim.add_boundary([this](Sim& sm) { apply(sm); });
   }
-  UniaxialStrainerBoundary(const UniaxialStrainerBoundary&) = delete;
-  UniaxialStrainerBoundary& operator=(const UniaxialStrainerBoundary&) = delete;
+  StrainerBoundary(const StrainerBoundary&) = delete;
+  StrainerBoundary& operator=(const StrainerBoundary&) = delete;
 
   // After each step (YADE: the strainer after NewtonIntegrator): the end
   // particles' axial speed; after the first, the interior profile too.
-  void after_step(CpmSimulation& sim) {
+  void after_step(Sim& sim) {
     auto& p = sim.particles();
     if (!started_) {
       started_ = true;
@@ -219,7 +222,7 @@ public:
   double stress_bottom() const { return stress_bottom_; }
 
 private:
-  void apply(CpmSimulation& sim) {
+  void apply(Sim& sim) {
     auto& p = sim.particles();
     double top = 0, bottom = 0;
     for (Index k : top_) {
@@ -236,7 +239,7 @@ private:
     strain_ = -(length / length0_ - 1);
   }
 
-  CpmSimulation& sim_;
+  Sim& sim_;
   double area_;
   std::vector<Index> bottom_, top_;
   std::vector<std::uint8_t> is_end_;
@@ -245,9 +248,12 @@ private:
   bool started_ = false;
 };
 
-struct UniaxialRun {
-  std::unique_ptr<CpmSimulation> sim;
-  std::unique_ptr<UniaxialStrainerBoundary> strainer;
+using UniaxialStrainerBoundary = StrainerBoundary<CpmSimulation>;
+
+template <class Sim>
+struct UniaxialRunOf {
+  std::unique_ptr<Sim> sim;
+  std::unique_ptr<StrainerBoundary<Sim>> strainer;
   std::size_t bonds0 = 0;
   double dt = 0, dt_pwave = 0, dt_critical = 0, area = 0;
 };
@@ -259,6 +265,8 @@ inline double packing_area(const Packing<double>& packing, double area) {
   const double d = packing.domain.get("diameter");
   return pi<double> * 0.25 * d * d;
 }
+
+using UniaxialRun = UniaxialRunOf<CpmSimulation>;
 
 inline UniaxialRun make_uniaxial_run(const Packing<double>& packing, const UniaxialSettings& s) {
   s.validate();
@@ -297,6 +305,13 @@ inline std::uint64_t damaged_bonds(const CpmSimulation& sim) {
   for (const auto& st : sim.bonds().state) n += st.omega > 0;
   return n;
 }
+// Any other law: the damage of the bonds' last response.
+template <class Sim>
+std::uint64_t damaged_bonds(const Sim& sim) {
+  std::uint64_t n = 0;
+  for (const double d : sim.bonds().damage) n += d > 0;
+  return n;
+}
 
 struct UniaxialResult {
   std::vector<PeerRow> rows;
@@ -310,7 +325,8 @@ struct UniaxialResult {
 
 // Runs to the stop criterion, recording a row after every output_every-th
 // step (and after the last one). `on_row` sees each row.
-inline UniaxialResult run_uniaxial(UniaxialRun& r, const UniaxialSettings& s,
+template <class Sim>
+UniaxialResult run_uniaxial(UniaxialRunOf<Sim>& r, const UniaxialSettings& s,
                                    const std::function<void(const PeerRow&)>& on_row = {}) {
   using clock = std::chrono::steady_clock;
   auto& sim = *r.sim;

@@ -21,15 +21,18 @@ struct Field {
   std::function<std::string(const Params&)> get;
 };
 
+// A number as LAMMPS reads it back bit for bit.
+inline std::string number_word(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
 namespace detail {
 template <class Params>
 Field<Params> number(const char* name, double Params::*m) {
   return {name, [m](Params& p, const std::string& v) { p.*m = std::stod(v); },
-          [m](const Params& p) {
-            char buf[40];
-            std::snprintf(buf, sizeof buf, "%.17g", p.*m);
-            return std::string(buf);
-          }};
+          [m](const Params& p) { return number_word(p.*m); }};
 }
 template <class Params>
 Field<Params> flag(const char* name, bool Params::*m) {
