@@ -325,6 +325,28 @@ void mixed_failure() {
   // The shear factor at breakage: 1 - D_s <= tol / (1 - D_t), and > tol.
 }
 
+// Cohesion of a softened tensile crack: with cohesion_from_strength the
+// fraction of the tensile strength it still carries, f_t(kappa)/sigma_t,
+// else the secant 1 - D_t (the paper's reading). Checked on the shear
+// limit at zero normal stress after a tensile excursion and unloading.
+void cohesion_from_strength() {
+  for (bool strength : {false, true}) {
+    P p = base(bdem::SofteningShape::exponential);
+    p.cohesion_from_strength = strength;
+    Driver d(p);
+    const double kt = 4 * p.eps_t0();  // on the soft tensile branch: f_t near sigma_t, D_t large
+    d.ramp({kt}, 200);
+    const double h_t = ft(p, kt) / p.sigma_t, secant = 1 - d.state().D_t;
+    check(h_t > 2 * secant, "the branch keeps more strength than secant stiffness", h_t, secant);
+    d.ramp({0.0}, 200);
+    // One trial past the limit but below gamma_0 (no cohesion softening yet).
+    d.ramp({0.0, V(0.5 * p.cohesion / (p.alpha * p.E_b), 0, 0)}, 1);
+    const double want = (strength ? h_t : secant) * p.cohesion;
+    near(d.stress().shear.norm(), want, p.cohesion, strength ? "limit = h_t c" : "limit = (1 - D_t) c", 1e-6);
+    near(d.state().C_t, strength ? 1 - h_t : d.state().D_t, 1, "C_t", 1e-12);
+  }
+}
+
 // Damage variables never decrease along a cyclic path with all modes.
 void damage_monotone() {
   for (auto shape : {bdem::SofteningShape::linear, bdem::SofteningShape::exponential}) {
@@ -560,6 +582,7 @@ int main() {
   compressive_hardening();
   residual_fades();
   crack_faces();
+  cohesion_from_strength();
   std::printf("%d checks, %d failures\n", checks, failures);
   return failures == 0 ? 0 : 1;
 }

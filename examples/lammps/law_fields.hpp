@@ -64,6 +64,7 @@ inline std::vector<Field<CyclicDamageBond<double>::Params>> law_fields<CyclicDam
       number("compression_plastic_fraction", &P::compression_plastic_fraction),
       number("tension_residual_opening", &P::tension_residual_opening),
       number("residual_compaction", &P::residual_compaction), flag("crack_faces", &P::crack_faces),
+      flag("cohesion_from_strength", &P::cohesion_from_strength),
       number("break_tolerance", &P::break_tolerance)};
   f.push_back({"softening",
                [](P& p, const std::string& v) {

@@ -42,6 +42,7 @@ inline CyclicDamageBond<double>::Params read_bond(config::Section s, CyclicDamag
       s.number("tension_residual_opening", p.tension_residual_opening, half_open(0, 1));
   p.residual_compaction = s.number("residual_compaction", p.residual_compaction, non_negative());
   p.crack_faces = s.boolean("crack_faces", p.crack_faces);
+  p.cohesion_from_strength = s.boolean("cohesion_from_strength", p.cohesion_from_strength);
   p.break_tolerance = s.number("break_tolerance", p.break_tolerance);
   const std::string shape =
       s.choice("softening", to_string(p.softening), {"linear", "exponential"});
@@ -164,6 +165,7 @@ inline config::Json bond_json(const CyclicDamageBond<double>::Params& p) {
               {"compression_plastic_fraction", p.compression_plastic_fraction},
               {"tension_residual_opening", p.tension_residual_opening},
               {"residual_compaction", p.residual_compaction}, {"crack_faces", p.crack_faces},
+              {"cohesion_from_strength", p.cohesion_from_strength},
               {"softening", to_string(p.softening)}, {"break_tolerance", p.break_tolerance}};
 }
 inline config::Json contact_json(const LinearContact<double>::Params& p) {

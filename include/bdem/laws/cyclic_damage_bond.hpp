@@ -7,7 +7,8 @@
 // compaction, a residual tensile opening, a residual that fades),
 // unilateral crack closure with stiffness recovery w_c. Shear part:
 // elastic with constant modulus G = alpha E_b, Mohr-Coulomb limit
-//     tau_lim = xi c + mu(xi) <-sigma_n>,   xi = (1 - D_t)(1 - D_s),
+//     tau_lim = xi c + mu(xi) <-sigma_n>,   xi = (1 - C_t)(1 - D_s),
+//     C_t = D_t (the paper) or 1 - f_t(kappa_t)/sigma_t (cohesion_from_strength),
 //     mu(xi)  = mu_r + (mu_b - mu_r) xi    (residual friction once xi -> 0),
 // radial return (slip) above it; cohesion softens with slip.
 // Breakage: xi <= break_tolerance (compression alone never breaks a bond);
@@ -75,8 +76,13 @@ public:
     // carries compression and friction mu_r once back at the bond's plastic
     // offset, nothing while open. false: the bond is removed.
     bool crack_faces = false;
+    // (revised) the cohesion a softened tensile crack keeps is the fraction
+    // of the tensile strength it still carries, f_t(kappa_t) / sigma_t (the
+    // ligament of a cohesive crack), not its secant stiffness 1 - D_t (the
+    // paper's reading, false). docs/BOND-LAWS.md.
+    bool cohesion_from_strength = false;
     SofteningShape softening = SofteningShape::linear;
-    S break_tolerance = S(1e-3);      // break when (1 - D_t)(1 - D_s) <= this, in [0, 1)
+    S break_tolerance = S(1e-3);      // break when (1 - C_t)(1 - D_s) <= this, in [0, 1)
 
     void validate(std::string_view context) const {
       const std::string c(context);
@@ -135,6 +141,7 @@ public:
     S kappa_t = S(0), kappa_c = S(0);
     S D_t = S(0), D_c = S(0), D_s = S(0);
     S ep_t = S(0), ep_c = S(0);
+    S C_t = S(0);  // the tensile crack's loss of cohesion (D_t in the paper's reading)
   };
   struct Cold {
     S kappa_s = S(0), slip = S(0);
@@ -222,7 +229,7 @@ public:
   // Shear limit for a state and a normal stress (a crack face: friction only).
   static S shear_limit(const Params& p, const State& s, S sigma_n) {
     if (s.faces != S(0)) return p.mu_r * std::max(S(0), -sigma_n);
-    const S xi = (S(1) - s.D_t) * (S(1) - s.D_s);
+    const S xi = (S(1) - s.C_t) * (S(1) - s.D_s);
     return xi * p.cohesion + (p.mu_r + (p.mu_b - p.mu_r) * xi) * std::max(S(0), -sigma_n);
   }
 
@@ -244,7 +251,7 @@ public:
     const S d = e.normal - (s.ep_t - s.ep_c);
     if (s.faces != S(0)) {
       if (d >= S(0)) return S(0);
-    } else if ((S(1) - s.D_t) * (S(1) - s.D_s) <= p.break_tolerance) {
+    } else if ((S(1) - s.C_t) * (S(1) - s.D_s) <= p.break_tolerance) {
       return S(0);
     }
     const S k = d >= S(0) ? (S(1) - s.D_t) * (S(1) - s.D_c) * p.E_b
@@ -254,7 +261,7 @@ public:
 
   static S damage(const State& s) {
     if (s.faces != S(0)) return S(1);
-    return S(1) - (S(1) - s.D_t) * (S(1) - s.D_c) * (S(1) - s.D_s);
+    return S(1) - (S(1) - s.C_t) * (S(1) - s.D_c) * (S(1) - s.D_s);
   }
 
 private:
@@ -273,6 +280,8 @@ private:
         s.kappa_t = et;
         if (et > p.eps_t0()) {
           s.D_t = std::max(s.D_t, tension_damage(p, et));
+          s.C_t = p.cohesion_from_strength ? std::max(s.C_t, S(1) - tension_envelope(p, et) / p.sigma_t)
+                                           : s.D_t;
           s.ep_t = tension_plastic_strain(p, et);
         }
       }
@@ -284,7 +293,7 @@ private:
     // Shear: elastic trial with constant G, Mohr-Coulomb radial return.
     const S G = p.alpha * p.E_b;
     const S fr = std::max(S(0), -sigma);
-    S xi = (S(1) - s.D_t) * (S(1) - s.D_s);
+    S xi = (S(1) - s.C_t) * (S(1) - s.D_s);
     S lim = xi * p.cohesion + (p.mu_r + (p.mu_b - p.mu_r) * xi) * fr;
     const S g2 = e.shear.squaredNorm();
     if (G * G * g2 > lim * lim) {
@@ -299,7 +308,7 @@ private:
       if (kc > s.kappa_s) {
         s.kappa_s = kc;
         s.D_s = std::max(s.D_s, S(1) - cohesion_fraction(p, kc));
-        xi = (S(1) - s.D_t) * (S(1) - s.D_s);
+        xi = (S(1) - s.C_t) * (S(1) - s.D_s);
         lim = xi * p.cohesion + (p.mu_r + (p.mu_b - p.mu_r) * xi) * fr;
       }
       const S g_el = lim / G;
@@ -316,10 +325,10 @@ private:
       // their product did. Without crack faces the bond carries nothing
       // from now on; with them its pair goes on as a crack face, from this
       // step (a bond that fails in shear under compression stays closed).
-      const bool t = (S(1) - s.D_t) <= p.break_tolerance;
+      const bool t = (S(1) - s.C_t) <= p.break_tolerance;
       const bool sh = (S(1) - s.D_s) <= p.break_tolerance;
       BondFailure mode = t ? BondFailure::tension : (sh ? BondFailure::shear : BondFailure::mixed);
-      if (t && sh) mode = s.D_s > s.D_t ? BondFailure::shear : BondFailure::tension;
+      if (t && sh) mode = s.D_s > s.C_t ? BondFailure::shear : BondFailure::tension;
       if (p.crack_faces) {
         s.faces = S(1);
         out = crack_face(p, s, e, s.ep_t - s.ep_c);

@@ -108,7 +108,7 @@ inline unsigned cyclic_damage_bond_lanes(const BondLawLanes<CyclicDamageBond<dou
     const L G = field(tab.G);
     const L minus_sigma = zero - sigma;  // (a zero sigma gives fr = 0 either way)
     const L fr = select(positive(minus_sigma), minus_sigma, zero);
-    const L xi = (one - D_t) * (one - D_s);
+    const L xi = (one - from_state(&Hot::C_t)) * (one - D_s);
     const L lim = xi * field(tab.cohesion) + (field(tab.mu_r) + field(tab.mu_span) * xi) * fr;
     L g[3];
     for (int k = 0; k < 3; ++k) g[k] = L::load(&t.strain_shear[k][q]);
