@@ -122,6 +122,46 @@ void checkpoint_round_trip() {
   CHECK_THROWS_WITH(rb(back), "different lengths");
 }
 
+
+void every_column_follows_the_rows() {
+  std::puts("the column list: every per-bond column follows compaction, permutation, copies, checkpoints");
+  Store store = store_of(5);
+  for (std::size_t b = 0; b < 5; ++b) {
+    store.normal_force[b] = 10.0 + double(b);
+    store.damage[b] = 0.1 * double(b);
+    store.strain_normal[b] = -1e-4 * double(b + 1);
+  }
+  CHECK(store.columns_agree());
+  auto row_is = [](const Store& s, std::size_t row, std::size_t was) {
+    return s.id[row] == Index(was) && s.i[row] == Index(was) && s.normal_force[row] == 10.0 + double(was) &&
+           s.damage[row] == 0.1 * double(was) && s.strain_normal[row] == -1e-4 * double(was + 1) &&
+           is_tagged(s.state[row], int(was));
+  };
+  store.compact({1, 0, 0, 1, 0});
+  CHECK(store.columns_agree() && store.size() == 3);
+  CHECK(row_is(store, 0, 1) && row_is(store, 1, 2) && row_is(store, 2, 4));
+  store.permute_rows({2, 0, 1});
+  CHECK(row_is(store, 0, 4) && row_is(store, 1, 1) && row_is(store, 2, 2));
+  const Store part = store.rows({2, 0});
+  CHECK(part.columns_agree() && row_is(part, 0, 2) && row_is(part, 1, 4));
+  CheckpointWriter w;
+  w(store);
+  CheckpointReader r(w.file(), "memory");
+  Store back;
+  r(back);
+  r.finish();
+  CHECK(back.columns_agree() && back.size() == 3 && back.created() == 5);
+  CHECK(row_is(back, 0, 4) && row_is(back, 1, 1) && row_is(back, 2, 2));
+  // A store whose columns disagree is refused on loading.
+  Store torn = store;
+  torn.strain_normal.pop_back();
+  CheckpointWriter bad;
+  bad(torn);
+  CheckpointReader rb(bad.file(), "memory");
+  Store refused;
+  CHECK_THROWS_WITH(rb(refused), "bond columns disagree");
+}
+
 }  // namespace
 
 int main() {
@@ -129,5 +169,6 @@ int main() {
   with_state_writes_back();
   store_operations_keep_rows_whole();
   checkpoint_round_trip();
+  every_column_follows_the_rows();
   return check::report("test_law_state_column");
 }

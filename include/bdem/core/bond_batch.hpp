@@ -66,6 +66,13 @@ struct BondBatchInput {
   const Vec3<double>* shear;
   double dt;
   const Index* list = nullptr;  // bond k of the batch is list[k] (nullptr: k itself)
+  // A particle index from halo_from on is row (index - halo_from) of the
+  // halo columns (a team executor's copies of other threads' particles;
+  // read by the kinematics_halo kernel only).
+  Index halo_from = ~Index(0);
+  const Vec3<double>* halo_x = nullptr;
+  const Vec3<double>* halo_v = nullptr;
+  const Vec3<double>* halo_w = nullptr;
 };
 
 #if defined(BDEM_HAS_LANES)
@@ -73,8 +80,9 @@ struct BondBatchInput {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"  // (see pair_kinematics_lanes)
 // Bonds b .. b + n (1 <= n <= 16; or list[b .. b + n)) into slots 0 .. n;
-// lanes past n repeat the last bond (computed, never used).
-template <class L>
+// lanes past n repeat the last bond (computed, never used). Halo: particle
+// indices may name halo rows (BondBatchInput::halo_from).
+template <class L, bool Halo = false>
 inline void bond_batch_kinematics(const BondBatchInput& in, std::size_t b, std::size_t n,
                                   BondBatch& out) {
   constexpr int W = L::width;
@@ -86,7 +94,15 @@ inline void bond_batch_kinematics(const BondBatchInput& in, std::size_t b, std::
       const std::size_t c = in.list ? std::size_t(in.list[k]) : k;
       const Index i = in.i[c], j = in.j[c];
       bond_of[l] = c;
-      pair[l] = {&in.x[i], &in.x[j], &in.v[i], &in.v[j], &in.w[i], &in.w[j]};
+      if constexpr (Halo) {
+        const bool hi = i >= in.halo_from, hj = j >= in.halo_from;
+        const std::size_t ri = hi ? i - in.halo_from : i, rj = hj ? j - in.halo_from : j;
+        pair[l] = {(hi ? in.halo_x : in.x) + ri, (hj ? in.halo_x : in.x) + rj,
+                   (hi ? in.halo_v : in.v) + ri, (hj ? in.halo_v : in.v) + rj,
+                   (hi ? in.halo_w : in.w) + ri, (hj ? in.halo_w : in.w) + rj};
+      } else {
+        pair[l] = {&in.x[i], &in.x[j], &in.v[i], &in.v[j], &in.w[i], &in.w[j]};
+      }
     }
     auto bond = [&](int l) { return bond_of[l]; };
     // (W consecutive bonds: vector loads of their rows)
@@ -152,6 +168,11 @@ inline void bond_batch_forces(BondBatch& out, std::size_t n) {
                                         BondBatch& out) {                                      \
     bond_batch_kinematics<Lanes<W>>(in, b, n, out);                                            \
   }                                                                                            \
+  BDEM_LANES_KERNEL(isa)                                                                       \
+  inline void bond_batch_kinematics_halo_##W(const BondBatchInput& in, std::size_t b,           \
+                                             std::size_t n, BondBatch& out) {                  \
+    bond_batch_kinematics<Lanes<W>, true>(in, b, n, out);                                      \
+  }                                                                                            \
   BDEM_LANES_KERNEL(isa) inline void bond_batch_forces_##W(BondBatch& out, std::size_t n) {    \
     bond_batch_forces<Lanes<W>>(out, n);                                                       \
   }
@@ -190,6 +211,7 @@ struct BondBatchKernels {
   void (*kinematics)(const BondBatchInput&, std::size_t, std::size_t, BondBatch&) = nullptr;
   void (*forces)(BondBatch&, std::size_t) = nullptr;
   unsigned width = 1;  // 1: none (the caller's scalar path)
+  void (*kinematics_halo)(const BondBatchInput&, std::size_t, std::size_t, BondBatch&) = nullptr;
 };
 
 // The kernels of `width` lanes (0: the widest this machine runs; 1: none).
@@ -200,10 +222,10 @@ inline BondBatchKernels bond_batch_kernels(unsigned width) {
                          "; 1, 2, 4 or 8 lanes of doubles)"));
 #if defined(BDEM_HAS_LANES)
   switch (width) {
-    case 2: return {&bond_batch_kinematics_2, &bond_batch_forces_2, 2};
+    case 2: return {&bond_batch_kinematics_2, &bond_batch_forces_2, 2, &bond_batch_kinematics_halo_2};
 #if defined(BDEM_HAS_WIDE_LANES)
-    case 4: return {&bond_batch_kinematics_4, &bond_batch_forces_4, 4};
-    case 8: return {&bond_batch_kinematics_8, &bond_batch_forces_8, 8};
+    case 4: return {&bond_batch_kinematics_4, &bond_batch_forces_4, 4, &bond_batch_kinematics_halo_4};
+    case 8: return {&bond_batch_kinematics_8, &bond_batch_forces_8, 8, &bond_batch_kinematics_halo_8};
 #endif
     default: break;
   }

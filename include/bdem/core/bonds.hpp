@@ -10,6 +10,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace bdem {
@@ -50,11 +53,31 @@ public:
   std::vector<S> branch_i;            // fraction of |d| from x_i to the contact point
   Vec3Column<S> shear_displacement;   // u_s, tangent to the current normal
   StateColumn state;                  // law history (core/law_state_column.hpp)
-  // Last response, for output (not history).
+  // Last response, for output and the stored energy (not history).
   std::vector<S> normal_force;        // sigma_n A, positive in tension
   std::vector<S> damage;
+  std::vector<S> strain_normal;       // eps_n at the last force evaluation
 
   std::vector<BrokenBond<S>> broken;  // the crack record
+
+  // Every per-bond column, in one list: adding, compaction, permutation,
+  // copies of rows and checkpoints all run over it, so a new column is
+  // named here and nowhere else. (A tuple of references; `self` is the
+  // store, const or not.)
+  template <class Self>
+  static auto columns_of(Self& self) {
+    return std::tie(self.id, self.i, self.j, self.pair, self.length0, self.area, self.branch_i,
+                    self.shear_displacement, self.state, self.normal_force, self.damage,
+                    self.strain_normal);
+  }
+  // The history a bond carries from step to step (of columns_of): what a
+  // copy of rows must renew to evaluate them as their owner would.
+  template <class Self>
+  static auto history_of(Self& self) {
+    return std::tie(self.shear_displacement, self.state);
+  }
+  auto columns() { return columns_of(*this); }
+  auto columns() const { return columns_of(*this); }
 
   // Rows: intact bonds and the crack faces of broken ones (those whose law
   // kept the pair, BondStress::crack_face).
@@ -69,58 +92,56 @@ public:
   std::size_t created() const { return created_; }
   // Restores the creation count of a checkpointed store (ids stay unique).
   void set_created(std::size_t n) { created_ = n; }
+  // Whether every column has size() rows.
+  bool columns_agree() const {
+    bool ok = true;
+    each(columns(), [&](const auto& c) { ok = ok && c.size() == size(); });
+    return ok;
+  }
 
   Index add(Index a, Index b, PairIndex k, S l0, S a_bond, S branch) {
     if (a > b) {
       std::swap(a, b);
       branch = S(1) - branch;
     }
-    id.push_back(Index(created_++));
-    i.push_back(a);
-    j.push_back(b);
-    pair.push_back(k);
-    length0.push_back(l0);
-    area.push_back(a_bond);
-    branch_i.push_back(branch);
-    shear_displacement.push_back(Vec3<S>::Zero());
-    state.push_back(State{});
-    normal_force.push_back(S(0));
-    damage.push_back(S(0));
-    return Index(size() - 1);
+    const std::size_t row = size();
+    each(columns(), [](auto& c) {  // (a row of zeros, then the bond's values)
+      if constexpr (requires { c.emplace_back(); }) c.emplace_back();
+      else c.push_back(State{});
+    });
+    id[row] = Index(created_++);
+    i[row] = a;
+    j[row] = b;
+    pair[row] = k;
+    length0[row] = l0;
+    area[row] = a_bond;
+    branch_i[row] = branch;
+    shear_displacement[row] = Vec3<S>::Zero();
+    state[row] = State{};
+    return Index(row);
   }
 
   // Removes the bonds whose flag is set, keeping the order of the rest.
   // Returns the number removed. (The records go in `broken` beforehand.)
   std::size_t compact(const std::vector<std::uint8_t>& remove) {
+    const std::size_t n = size();
     std::size_t w = 0;
-    for (std::size_t r = 0; r < size(); ++r) {
+    for (std::size_t r = 0; r < n; ++r) {
       if (remove[r]) continue;
-      if (w != r) {
-        id[w] = id[r]; i[w] = i[r]; j[w] = j[r]; pair[w] = pair[r]; length0[w] = length0[r];
-        area[w] = area[r]; branch_i[w] = branch_i[r];
-        shear_displacement[w] = shear_displacement[r]; state[w] = state[r];
-        normal_force[w] = normal_force[r]; damage[w] = damage[r];
-      }
+      if (w != r) each(columns(), [&](auto& c) { c[w] = c[r]; });
       ++w;
     }
-    const std::size_t removed = size() - w;
-    for (auto* c : {&id, &i, &j}) c->resize(w);
-    pair.resize(w);
-    for (auto* c : {&length0, &area, &branch_i, &normal_force, &damage}) c->resize(w);
-    shear_displacement.resize(w);
-    state.resize(w);
-    return removed;
+    each(columns(), [&](auto& c) { c.resize(w); });
+    return n - w;
   }
 
   // Reorders the bond rows: new row k is old row rows[k] (rows is a
   // permutation of [0, size())). Identities and the crack record stay.
   void permute_rows(const std::vector<std::size_t>& rows) {
-    auto apply = [&](auto& column) {
+    each(columns(), [&](auto& column) {
       auto copy = column;
       for (std::size_t k = 0; k < rows.size(); ++k) column[k] = copy[rows[k]];
-    };
-    apply(id); apply(i); apply(j); apply(pair); apply(length0); apply(area); apply(branch_i);
-    apply(shear_displacement); apply(state); apply(normal_force); apply(damage);
+    });
   }
 
   // Sorts the rows by (i, j), the order create_bonds makes and the loops
@@ -145,22 +166,27 @@ public:
   // The same into `out`, in the memory it holds (fresh pages are slow to
   // fault in on some machines: docs/PERFORMANCE.md, section 2.16).
   void rows_into(const std::vector<Index>& r, BondStore& out) const {
-    auto take = [&](auto& to, const auto& from) {
-      to.resize(r.size());
-      for (std::size_t k = 0; k < r.size(); ++k) to[k] = from[r[k]];
-    };
-    take(out.id, id); take(out.i, i); take(out.j, j); take(out.pair, pair);
-    take(out.length0, length0); take(out.area, area); take(out.branch_i, branch_i);
-    take(out.shear_displacement, shear_displacement); take(out.state, state);
-    take(out.normal_force, normal_force); take(out.damage, damage);
+    take_rows(columns_of(out), columns(), r, true);
     out.broken.clear();
     out.created_ = created_;
   }
   // Row k takes the history (shear displacement, law state) of from's row r[k].
   void copy_history(const BondStore& from, const std::vector<Index>& r) {
-    for (std::size_t k = 0; k < r.size(); ++k) {
-      shear_displacement[k] = from.shear_displacement[r[k]];
-      state[k] = from.state[r[k]];
+    take_rows(history_of(*this), history_of(from), r, false);
+  }
+
+  // Checkpoints (io/checkpoint.hpp): the columns, the crack record and the
+  // creation count; a loaded store whose columns disagree is refused.
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    each(columns(), [&](auto& c) { ar(c); });
+    ar(broken);
+    std::uint64_t created = created_;
+    ar(created);
+    if constexpr (Archive::loading) {
+      if (!columns_agree() || created + crack_faces() < size() + broken.size())
+        ar.fail("corrupt: the stored bond columns disagree");
+      created_ = std::size_t(created);
     }
   }
 
@@ -185,6 +211,23 @@ public:
   }
 
 private:
+  template <class Columns, class F>
+  static void each(Columns&& columns, F&& f) {
+    std::apply([&](auto&... c) { (f(c), ...); }, columns);
+  }
+  // to[k] = from[r[k]] for every column of the two lists (resized first
+  // when `resize`, else rows 0 .. r.size() must exist).
+  template <class To, class From>
+  static void take_rows(To&& to, const From& from, const std::vector<Index>& r, bool resize) {
+    [&]<std::size_t... c>(std::index_sequence<c...>) {
+      auto one = [&](auto& out, const auto& in) {
+        if (resize) out.resize(r.size());
+        for (std::size_t k = 0; k < r.size(); ++k) out[k] = in[r[k]];
+      };
+      (one(std::get<c>(to), std::get<c>(from)), ...);
+    }(std::make_index_sequence<std::tuple_size_v<std::remove_reference_t<To>>>{});
+  }
+
   std::size_t created_ = 0;
 };
 

@@ -108,6 +108,13 @@ public:
     apply(reference_overlap);
   }
 
+  // Checkpoints (io/checkpoint.hpp): every column, in a fixed order.
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar(i); ar(j); ar(shear_displacement); ar(touching); ar(bonded); ar(normal_force);
+    ar(reference_overlap);
+  }
+
   static std::uint64_t pair_key(Index a, Index b) {
     return (std::uint64_t(a) << 32) | std::uint64_t(b);
   }

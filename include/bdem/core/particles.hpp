@@ -17,11 +17,7 @@ struct MotionBound {
   std::uint64_t epoch = 0;
 };
 
-// Between steps every column has size() rows. Inside a team step the
-// engine appends halo rows to position, velocity and spin (copies of
-// particles that another thread reads: Simulation::route_halo) and drops
-// them at the end of the team's region: a boundary that runs in the step
-// counts the particles with size(), not with a column's size.
+// Every column has size() rows, always.
 template <class S = double>
 class ParticleStore {
 public:
@@ -74,6 +70,13 @@ public:
   void clear_forces() {
     for (auto& f : force) f.setZero();
     for (auto& t : torque) t.setZero();
+  }
+
+  // Checkpoints (io/checkpoint.hpp): every column, in a fixed order.
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar(position); ar(velocity); ar(spin); ar(force); ar(torque);
+    ar(radius); ar(mass); ar(inertia); ar(phase);
   }
 
   // Reorders every column by `order` (new index k holds old particle order[k]).

@@ -46,7 +46,7 @@
 namespace bdem {
 
 inline constexpr char checkpoint_magic[8] = {'B', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
-inline constexpr std::uint32_t checkpoint_format_version = 5;
+inline constexpr std::uint32_t checkpoint_format_version = 6;  // 6: the bond store checkpoints its own column list
 inline constexpr std::uint32_t checkpoint_byte_order = 0x01020304u;
 inline constexpr std::size_t checkpoint_header_size = 32;
 

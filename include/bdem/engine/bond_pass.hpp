@@ -1,0 +1,365 @@
+#pragma once
+// The bond pass (DESIGN.md, Shape): every bond's kinematics, law and
+// forces over a block of bonds, in bond order. How the forces reach the
+// particles is the executor's (parallel/): added to both particles
+// (direct), written per bond for a later gather (arrays), or added only to
+// the sides a thread owns (owned; ghost: a thread's copies of another's
+// bonds, without outputs or books). Each block writes its own sums.
+#include <bdem/core/bond_batch.hpp>
+#include <bdem/core/bonds.hpp>
+#include <bdem/core/error.hpp>
+#include <bdem/core/pair_kinematics.hpp>
+#include <bdem/core/parallel.hpp>
+#include <bdem/core/particles.hpp>
+#include <bdem/core/prefetch.hpp>
+#include <bdem/engine/breakage.hpp>
+#include <bdem/engine/force_rows.hpp>
+#include <bdem/laws/concepts.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+namespace bdem {
+
+// How a bond pass delivers forces (docs/PERFORMANCE.md, section 2):
+//  direct: adds every bond's force and torques to its particles (one thread);
+//  arrays: writes them to the per-bond rows (the two-pass gather);
+//  owned:  evaluates the bonds (their history, outputs, power, breakage)
+//          and adds the sides in [own0, own1);
+//  ghost:  evaluates a thread's copies of other threads' bonds and adds
+//          only the sides in [own0, own1): no outputs, no books.
+enum class BondDelivery : std::uint8_t { direct, arrays, owned, ghost };
+
+struct Ownership {
+  Index own0 = 0, own1 = 0;
+  bool owns(Index p) const { return p >= own0 && p < own1; }
+};
+
+// Where a pass delivers besides the stores.
+template <class S>
+struct BondPassTarget {
+  ForceRows<S> rows{};         // arrays: the per-bond force and torques
+  const Index* j = nullptr;    // owned: the j column it reads (renamed by the executor)
+  Ownership owner{};           // owned, ghost: the particles whose sides it adds
+  // owned, ghost: a particle index from halo_from on names row (index -
+  // halo_from) of these columns (the executor's copies of particles that
+  // other threads integrate), read instead of the store's.
+  Index halo_from = ~Index(0);
+  const Vec3<S>* halo_x = nullptr;
+  const Vec3<S>* halo_v = nullptr;
+  const Vec3<S>* halo_w = nullptr;
+};
+
+template <class BondLaw>
+class BondPass {
+public:
+  using S = typename BondLaw::Scalar;
+  using Params = typename BondLaw::Params;
+  using Bonds = BondStore<S, typename BondLaw::State>;
+
+  BondPass() = default;
+  // The pair parameters (PhaseTable::bond_columns) and the lanes of the
+  // vector kernel (SimulationSettings::vector_width: 0 the widest).
+  BondPass(std::vector<Params> params, unsigned vector_width) : params_(std::move(params)) {
+    if constexpr (std::is_same_v<S, double>) {
+      kernels_ = bond_batch_kernels(vector_width);
+      if (kernels_.kinematics) {
+        lanes_table_ = Lanes::table(params_);
+        lanes_ = Lanes::kernel(kernels_.width, lanes_table_);
+      }
+    } else
+      require(vector_width <= 1, "vector_width", vector_width,
+              "the vector bond kernel is for double precision; use 0 or 1");
+  }
+
+  const std::vector<Params>& params() const { return params_; }
+  // Lanes of the bond kernel in use (1: scalar).
+  unsigned vector_width() const { return kernels_.width; }
+
+  // The sums of `blocks` bond blocks (their partial[0 .. 2) in partials()),
+  // in block order: the power on the bonds.
+  std::vector<S>& partials() { return partials_; }
+  S* partial(std::size_t block) { return &partials_[2 * block]; }
+  S power(std::size_t blocks) const {
+    S work = 0;
+    for (std::size_t k = 0; k < blocks; ++k) work += partials_[2 * k + 1];
+    return work;
+  }
+
+  // The elastic energy in the bonds at the last force evaluation: from
+  // each bond's law state and the strain it saw (normal strain kept per
+  // bond, shear strain u_s / L0), in fixed blocks.
+  S stored_energy(const Bonds& B) const {
+    S stored = 0;
+    for (std::size_t k = 0; k < block_count(B.size()); ++k) {
+      S block = 0;
+      for (std::size_t b = k * reduction_block; b < std::min(B.size(), (k + 1) * reduction_block); ++b) {
+        const S l0 = B.length0[b];
+        const BondStrain<S> e{B.strain_normal[b], B.shear_displacement[b] / l0};
+        block += BondLaw::stored_energy_density(params_[B.pair[b]], B.state[b], e) * B.area[b] * l0;
+      }
+      stored += block;
+    }
+    return stored;
+  }
+
+  // Bonds b0 .. b1 (or list[b0 .. b1) when a list is given) of B over the
+  // step dt: their law states and outputs, their forces as Pass delivers
+  // them (to `to`), their breakages appended to `broken` in bond order,
+  // and the block's sums in partial[0 .. 2) (0 and the power on the bonds).
+  // The arithmetic of a bond is the same in every pass (and the same as in
+  // the first engine).
+  template <BondDelivery Pass>
+  BDEM_FLATTEN void block(ParticleStore<S>& P, Bonds& B, S dt, std::size_t b0, std::size_t b1,
+                          S* partial, std::vector<PendingBreak<S>>& broken,
+                          const BondPassTarget<S>& to = {}, const Index* list = nullptr) {
+    const Vec3<S>* const x = P.position.data();
+    const Vec3<S>* const v = P.velocity.data();
+    const Vec3<S>* const w = P.spin.data();
+    Vec3<S>* const force = P.force.data();
+    Vec3<S>* const torque = P.torque.data();
+    const Index* const bi = B.i.data();
+    // (the owned pass reads another thread's j from its halo row: route_halo)
+    const Index* const bj = Pass == BondDelivery::owned ? to.j : B.j.data();
+    const PairIndex* const pair = B.pair.data();
+    const S* const length0 = B.length0.data();
+    const S* const area_of = B.area.data();
+    const S* const branch = B.branch_i.data();
+    Vec3<S>* const shear = B.shear_displacement.data();
+    auto* const lane_state = lane_rows(B.state);  // (the hot part of a split state)
+    S* const normal_force = B.normal_force.data();
+    S* const damage = B.damage.data();
+    const auto* const params_of = params_.data();
+    Vec3<S>* const out_f = to.rows.force;
+    Vec3<S>* const out_ti = to.rows.torque_i;
+    Vec3<S>* const out_tj = to.rows.torque_j;
+    const Ownership owner = to.owner;
+    S work = 0;
+    S* const strain_normal = B.strain_normal.data();
+    auto bond_at = [list](std::size_t k) { return list ? std::size_t(list[k]) : k; };
+    // The particle i of the current run of bonds (sorted by i) keeps its
+    // force and torque in registers while the run lasts: the same additions
+    // in the same order, without a store-to-load chain through memory from
+    // one bond to the next. (A bond of another i ends the run before it
+    // adds anything, so no bond's j can be the particle held.)
+    constexpr Index none = std::numeric_limits<Index>::max();
+    Index run_i = none;
+    Vec3<S> run_force, run_torque;
+    auto flush_run = [&] {
+      if (run_i == none) return;
+      force[run_i] = run_force;
+      torque[run_i] = run_torque;
+      run_i = none;
+    };
+    // After the law: outputs (computed by the caller: the new shear
+    // displacement, the power -F_j . (v_j - v_i) at the contact point, the
+    // normal force), forces to the particles (or the per-bond arrays),
+    // energy sums and the crack record (made by `breakage` when the bond
+    // failed), bond by bond in order.
+    auto finish = [&](std::size_t b, const Vec3<S>& shear_displacement, S power, S bond_normal_force,
+                      S bond_damage, S bond_strain_normal, BondFailure failure,
+                      const Vec3<S>& force_j, const Vec3<S>& torque_j, const Vec3<S>& torque_i,
+                      auto&& breakage) {
+      const Index i = bi[b], j = bj[b];
+      shear[b] = shear_displacement;
+      if constexpr (Pass == BondDelivery::arrays) {
+        out_f[b] = force_j;
+        out_tj[b] = torque_j;
+        out_ti[b] = torque_i;
+      } else {
+        if (Pass == BondDelivery::direct || owner.owns(j)) {
+          force[j] += force_j;
+          torque[j] += torque_j;
+        }
+        if (Pass == BondDelivery::direct || owner.owns(i)) {
+          if (i != run_i) {
+            flush_run();
+            run_i = i;
+            run_force = force[i];
+            run_torque = torque[i];
+          }
+          run_force -= force_j;
+          run_torque -= torque_i;
+        }
+      }
+      if constexpr (Pass == BondDelivery::ghost) return;  // (its owner keeps the outputs and books)
+      work -= power;
+      normal_force[b] = bond_normal_force;
+      damage[b] = bond_damage;
+      strain_normal[b] = bond_strain_normal;
+      if (failure != BondFailure::none) [[unlikely]]
+        broken.push_back(breakage());
+    };
+    // (a halo pass reads the rows of other threads' particles from the halo)
+    constexpr bool halo_pass = Pass == BondDelivery::owned || Pass == BondDelivery::ghost;
+    auto row = [&](const Vec3<S>* store, const Vec3<S>* halo, Index p) -> const Vec3<S>& {
+      if constexpr (halo_pass)
+        if (p >= to.halo_from) return halo[p - to.halo_from];
+      return store[p];
+    };
+    auto one = [&](std::size_t b) {
+      const Index i = bi[b], j = bj[b];
+      const Vec3<S>&xi = row(x, to.halo_x, i), &xj = row(x, to.halo_x, j);
+      const Vec3<S>&wi = row(w, to.halo_w, i), &wj = row(w, to.halo_w, j);
+      const PairFrame<S> f = pair_frame(xi, xj, row(v, to.halo_v, i), row(v, to.halo_v, j), wi, wj, branch[b]);
+      Vec3<S> u = shear[b];
+      advance_shear_displacement(u, f, wi, wj, dt);
+      const S l0 = length0[b];
+      BondStrain<S> e{(f.distance - l0) / l0, u / l0};
+      const BondStress<S> s = with_state(
+          B.state, b, [&](auto& state) { return BondLaw::respond(params_of[pair[b]], state, e); });
+      const S area = area_of[b];
+      const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
+      finish(b, e.shear * l0, force_j.dot(f.relative_velocity), s.normal * area, s.damage, e.normal,
+             s.failure, force_j, f.arm_j.cross(force_j), f.arm_i.cross(force_j), [&] {
+               return PendingBreak<S>{b, s.failure, xi + f.arm_i, e.normal, e.shear.norm(), s.crack_face};
+             });
+    };
+    std::size_t k = b0;
+    if constexpr (std::is_same_v<S, double>) {
+      if (kernels_.kinematics) {
+        // In batches of 16 bonds: the kinematics and strains in vector lanes
+        // (core/bond_batch.hpp), the laws (their vector path where they have
+        // one, BondLawLanes, and bond by bond for the rest), the forces and
+        // torques in lanes, then outputs and forces to the particles in bond
+        // order. The same operations per bond as one(): bit-identical.
+        const BondBatchInput in{bi,     bj,   x,         v,         w,         branch,
+                                length0, shear, dt, list, to.halo_from, to.halo_x, to.halo_v, to.halo_w};
+        const auto kinematics =
+            halo_pass && to.halo_x ? kernels_.kinematics_halo : kernels_.kinematics;
+        BondBatch t;
+        BondFailure failure[BondBatch::size];
+        bool crack_face[BondBatch::size];
+        const bool prefetch_partners = P.size() >= partner_prefetch_min_particles;
+        auto column = [&](const double (&a)[3][BondBatch::size], std::size_t q) {
+          return Vec3<S>(a[0][q], a[1][q], a[2][q]);
+        };
+        while (k < b1) {
+          const std::size_t n = std::min(BondBatch::size, b1 - k);
+          if (!list) {
+            prefetch_bond_rows(B, k + bond_prefetch_distance, Pass, to.rows);
+            if (prefetch_partners) prefetch_bond_partners(P, B, bj, k + BondBatch::size, Pass, to);
+          }
+          kinematics(in, k, n, t);
+          const unsigned by_law =
+              lanes_ ? lanes_(lanes_table_, pair, lane_state, list, k, n, t) : (1u << n) - 1;
+          for (std::size_t q = 0; q < n; ++q) {
+            failure[q] = BondFailure::none;
+            if (!(by_law & (1u << q))) continue;
+            const std::size_t c = bond_at(k + q);
+            BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
+            const BondStress<S> st = with_state(B.state, c, [&](auto& state) {
+              return BondLaw::respond(params_of[pair[c]], state, e);
+            });
+            t.stress_normal[q] = st.normal;
+            t.damage[q] = st.damage;
+            failure[q] = st.failure;
+            crack_face[q] = st.crack_face;
+            for (int d = 0; d < 3; ++d) {
+              t.strain_shear[d][q] = e.shear[d];
+              t.stress_shear[d][q] = st.shear[d];
+            }
+          }
+          for (std::size_t q = 0; q < n; ++q) {
+            t.area[q] = area_of[bond_at(k + q)];
+            t.minus_area[q] = -t.area[q];
+          }
+          kernels_.forces(t, n);
+          for (std::size_t q = 0; q < n; ++q) {
+            const std::size_t c = bond_at(k + q);
+            finish(c, column(t.shear_displacement, q), t.power[q], t.normal_force[q], t.damage[q],
+                   t.strain_normal[q], failure[q], column(t.force, q), column(t.torque_j, q),
+                   column(t.torque_i, q), [&] {
+                     return PendingBreak<S>{c, failure[q], row(x, to.halo_x, bi[c]) + column(t.arm_i, q), t.strain_normal[q],
+                                     column(t.strain_shear, q).norm(), crack_face[q]};
+                   });
+          }
+          k += n;
+        }
+      }
+    }
+    for (; k < b1; ++k) one(bond_at(k));
+    flush_run();
+    partial[0] = S(0);
+    partial[1] = work;
+  }
+
+private:
+  // From this many particles on, the bond pass prefetches its j particles
+  // (prefetch_bond_partners). Below, their rows (120 bytes each in the five
+  // columns the pass reads) stay in the cache, and the ten hints per bond
+  // cost time (docs/PERFORMANCE.md, section 2.11: slower at 1e4 particles,
+  // faster at 1e5).
+  static constexpr std::size_t partner_prefetch_min_particles = 32768;
+
+  // One batch of the store's rows, `first` on (this block's or the next
+  // one's), into the cache: every column the bond pass reads, and for
+  // writing those it writes (core/prefetch.hpp). Three batches ahead: the
+  // best of the distances measured in docs/PERFORMANCE.md, section 2.9.
+  static constexpr std::size_t bond_prefetch_distance = 3 * BondBatch::size;
+  static void prefetch_bond_rows(const Bonds& B, std::size_t first, BondDelivery pass,
+                                 const ForceRows<S>& rows) {
+    constexpr std::size_t m = BondBatch::size;
+    if (first + m > B.size()) return;  // (the store's last rows come without)
+    prefetch_rows<m>(B.i.data() + first);
+    prefetch_rows<m>(B.j.data() + first);
+    prefetch_rows<m>(B.pair.data() + first);
+    prefetch_rows<m>(B.length0.data() + first);
+    prefetch_rows<m>(B.area.data() + first);
+    prefetch_rows<m>(B.branch_i.data() + first);
+    prefetch_rows<m, true>(B.shear_displacement.data() + first);
+    prefetch_rows<m, true>(lane_rows(B.state) + first);  // (a split state's cold part: rarely read)
+    if (pass == BondDelivery::ghost) return;  // (outputs stay with the owner)
+    prefetch_rows<m, true>(B.normal_force.data() + first);
+    prefetch_rows<m, true>(B.damage.data() + first);
+    prefetch_rows<m, true>(B.strain_normal.data() + first);
+    if (pass != BondDelivery::arrays) return;
+    prefetch_rows<m, true>(rows.force + first);
+    prefetch_rows<m, true>(rows.torque_i + first);
+    prefetch_rows<m, true>(rows.torque_j + first);
+  }
+
+  // The particles j of the next batch (their i are this batch's, or the
+  // next ones in order): positions, velocities and spins, and for writing
+  // the force and torque the pass adds to. The j of a bond may lie
+  // anywhere ahead of i along the space-filling curve (at 1e6 particles
+  // one bond in eight reaches more than 4,096 particles ahead), out of the
+  // hardware prefetcher's reach. One batch ahead: the bond rows are
+  // already in the cache then (prefetch_bond_rows); 8 to 48 rows gave the
+  // same (docs/PERFORMANCE.md, section 2.11).
+  static void prefetch_bond_partners(const ParticleStore<S>& P, const Bonds& B, const Index* j_of,
+                                     std::size_t first, BondDelivery pass, const BondPassTarget<S>& to) {
+    constexpr std::size_t m = BondBatch::size;
+    if (first + m > B.size()) return;
+    const Index* const bj = j_of + first;
+    for (std::size_t q = 0; q < m; ++q) {
+      const Index j = bj[q];
+      if (j >= to.halo_from) {  // (a halo row: no forces to write)
+        const std::size_t r = j - to.halo_from;
+        prefetch_row(to.halo_x + r);
+        prefetch_row(to.halo_v + r);
+        prefetch_row(to.halo_w + r);
+        continue;
+      }
+      prefetch_row(P.position.data() + j);
+      prefetch_row(P.velocity.data() + j);
+      prefetch_row(P.spin.data() + j);
+      if (pass == BondDelivery::arrays) continue;  // (forces: the bond's rows)
+      prefetch_row<true>(P.force.data() + j);
+      prefetch_row<true>(P.torque.data() + j);
+    }
+  }
+
+  using Lanes = BondLawLanes<BondLaw>;
+  std::vector<Params> params_;
+  BondBatchKernels kernels_;
+  typename Lanes::Table lanes_table_{};
+  typename Lanes::Kernel lanes_ = nullptr;
+  std::vector<S> partials_;
+};
+
+}  // namespace bdem

@@ -1,0 +1,80 @@
+#pragma once
+// Bond breakage (MODEL.md 2.4): what a bond pass records of the bonds that
+// failed (in bond order), the crack record it becomes, the contacts the
+// removed bonds free and the compaction of their rows. A bond whose law
+// keeps the pair as a crack face stays in the store (BondStress::crack_face).
+#include <bdem/core/bonds.hpp>
+#include <bdem/core/contacts.hpp>
+#include <bdem/core/particles.hpp>
+#include <bdem/laws/concepts.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace bdem {
+
+// What a breaking bond leaves for the crack record (filled in the pass,
+// recorded in bond order afterwards).
+template <class S>
+struct PendingBreak {
+  std::size_t bond;
+  BondFailure mode;
+  Vec3<S> position;
+  S normal_strain, shear_strain;
+  bool crack_face;  // the row stays: its pair is a crack face (MODEL.md 2.4)
+};
+
+template <class S>
+class Breakage {
+public:
+  // The breakages of the step, in bond order (a pass appends to it; a team
+  // appends its threads' lists in thread order: the same order).
+  std::vector<PendingBreak<S>>& list() { return breaks_; }
+  bool empty() const { return breaks_.empty(); }
+  void clear() { breaks_.clear(); }
+
+  // Records the broken bonds at (step, time) in the store's crack record
+  // and frees the contact candidates of the removed ones (a crack face
+  // keeps its pair out of the contacts). Returns whether it freed any.
+  template <class Bonds>
+  bool record(Bonds& B, ContactStore<S>& C, const ParticleStore<S>& P, std::uint64_t step, S time) {
+    for (const auto& k : breaks_) {
+      const std::size_t b = k.bond;
+      B.broken.push_back({B.id[b], B.i[b], B.j[b], B.pair[b], k.mode, step, time, k.position,
+                          k.normal_strain, k.shear_strain, k.crack_face});
+    }
+    bool freed = false;
+    for (const auto& k : breaks_) {
+      if (k.crack_face) continue;
+      const Index i = B.i[k.bond], j = B.j[k.bond];
+      const S overlap = P.radius[i] + P.radius[j] - (P.position[j] - P.position[i]).norm();
+      C.release_bond(i, j, overlap);
+      freed = true;
+    }
+    return freed;
+  }
+
+  // Removes the rows of the recorded bonds that are not crack faces and
+  // clears the list. Returns whether any row went (crack faces only: the
+  // rows, and what executors derived from them, stand).
+  template <class Bonds>
+  bool compact(Bonds& B) {
+    const bool removes =
+        std::any_of(breaks_.begin(), breaks_.end(), [](const PendingBreak<S>& k) { return !k.crack_face; });
+    if (removes) {
+      remove_.assign(B.size(), 0);
+      for (const auto& k : breaks_) remove_[k.bond] = !k.crack_face;
+      B.compact(remove_);
+    }
+    breaks_.clear();
+    return removes;
+  }
+
+private:
+  std::vector<PendingBreak<S>> breaks_;
+  std::vector<std::uint8_t> remove_;
+};
+
+}  // namespace bdem
