@@ -74,6 +74,8 @@ inline void read_compression_config(const std::string& path, CompressionRunConfi
       c.packing_file = (base / c.packing_file).string();
     c.packing_preset = s.choice("preset", c.packing_preset, {"default", "paper"});
     c.packing_seed = std::uint64_t(s.integer("seed", long(c.packing_seed), 0, LONG_MAX));
+    c.plain.scale = s.number("scale", c.plain.scale, positive());
+    c.plain.aggregate_radius = s.number("aggregate_radius", c.plain.aggregate_radius, non_negative());
     c.packing_diameter = s.number("diameter", c.packing_diameter, non_negative());
     c.packing_height = s.number("height", c.packing_height, non_negative());
     if ((c.packing_diameter > 0) != (c.packing_height > 0))
@@ -182,6 +184,8 @@ inline config::Json compression_config_json(const CompressionRunConfig& c, bool 
   Json j;
   j["packing"] = Json{{"preset", c.packing_preset}, {"seed", c.packing_seed}};
   if (!c.packing_file.empty()) j["packing"]["file"] = c.packing_file;
+  if (c.plain.scale != 1) j["packing"]["scale"] = c.plain.scale;
+  if (c.plain.aggregate_radius > 0) j["packing"]["aggregate_radius"] = c.plain.aggregate_radius;
   if (c.packing_diameter > 0) {
     j["packing"]["diameter"] = c.packing_diameter;
     j["packing"]["height"] = c.packing_height;

@@ -6,6 +6,7 @@
 // it back; this header has no JSON dependency.
 #include <bdem/concrete.hpp>
 #include <bdem/io/packing_text.hpp>
+#include <bdem/io/plain_spheres.hpp>
 #include <bdem/packing/generator.hpp>
 #include <bdem/rig/compression_test.hpp>
 #include <bdem/rig/protocol.hpp>
@@ -23,6 +24,10 @@ struct CompressionRunConfig {
   std::string packing_file;            // empty: generate
   std::string packing_preset = "default";
   std::uint64_t packing_seed = 1;
+  // A packing file without bdem's first line is read as a plain
+  // x y z r [phase] list (io/plain_spheres.hpp: YADE's export/ymport
+  // format) with these options (packing.scale, packing.aggregate_radius).
+  PlainSpheresOptions<double> plain;
   double packing_diameter = 0, packing_height = 0;  // > 0: override the preset's cylinder
   ConcreteParameters model;
   // What the `run` keys set for the compression test (damping, strain
@@ -50,8 +55,12 @@ struct CompressionRunConfig {
 // The packing a run uses: read from a file, or generated from the preset.
 inline Packing<double> load_packing(const CompressionRunConfig& cfg, bool verbose) {
   if (!cfg.packing_file.empty()) {
-    auto packing = read_packing_text<double>(cfg.packing_file);
-    if (verbose) std::printf("packing: %s (%zu particles)\n", cfg.packing_file.c_str(), packing.size());
+    const bool plain = !is_packing_text(cfg.packing_file);
+    auto packing = plain ? read_plain_spheres<double>(cfg.packing_file, cfg.plain)
+                         : read_packing_text<double>(cfg.packing_file);
+    if (verbose)
+      std::printf("packing: %s (%zu particles%s)\n", cfg.packing_file.c_str(), packing.size(),
+                  plain ? ", a plain x y z r list" : "");
     return packing;
   }
   auto settings = cfg.packing_preset == "paper" ? paper_packing_settings<double>()

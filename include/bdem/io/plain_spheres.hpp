@@ -80,6 +80,20 @@ struct PlainSpheresOptions {
   PlainDomain infer = PlainDomain::cylinder;
 };
 
+// Whether a file starts as a bdem packing file ('# bdem-packing-text', after
+// blank lines); otherwise a reader may take it as a plain sphere list. A
+// file that cannot be opened counts as one (its reader says why it fails).
+inline bool is_packing_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return true;
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    return line.compare(first, 19, "# bdem-packing-text") == 0;
+  }
+  return false;
+}
+
 // Reads a plain sphere list; `source` names the input in error messages.
 template <class S = double>
 Packing<S> read_plain_spheres(std::istream& in, const PlainSpheresOptions<S>& options = {},
