@@ -1,6 +1,8 @@
 // Cyclic compression of a concrete cylinder (the main job): loaded to
 // increasing envelope strains, unloaded to sigma_min, reloaded, well past
-// the peak (MODEL.md 4). See --help and examples/configs/.
+// the peak (MODEL.md 4). See --help and examples/configs/. With
+// BDEM_MONOTONIC defined it is monotonic_compression (the calibration test,
+// MODEL.md 6): examples/monotonic_compression.cpp.
 //
 // How to run a test with the library, in six steps: the parameters, the
 // sample, the run folder, the run, the analysis, the publish. The run
@@ -27,7 +29,16 @@
 
 namespace {
 
-const bool cyclic = true;  // the protocol without a parameter file; the shipped file's name
+// The protocol without a parameter file, the shipped file, the names.
+#if defined(BDEM_MONOTONIC)
+const bool cyclic = false;
+#define BDEM_DRIVER_KIND "monotonic"
+#define BDEM_DRIVER_TITLE "Monotonic"
+#else
+const bool cyclic = true;
+#define BDEM_DRIVER_KIND "cyclic"
+#define BDEM_DRIVER_TITLE "Cyclic"
+#endif
 
 int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
@@ -42,7 +53,7 @@ int run(int argc, char** argv) {
   if (resuming) read.config = folder.stored("run_config.json").string();
   const bdem::config::Json source = resuming ? bdem::stored_compression_source(folder) : bdem::config::Json();
 #if defined(BDEM_EXAMPLES_CONFIG_DIR)
-  const std::string shipped = BDEM_EXAMPLES_CONFIG_DIR "/cyclic_default.json";
+  const std::string shipped = BDEM_EXAMPLES_CONFIG_DIR "/" BDEM_DRIVER_KIND "_default.json";
 #else
   const std::string shipped;
 #endif
@@ -91,7 +102,7 @@ int run(int argc, char** argv) {
   // 5. Analyse the curve: cycles.csv, summary.json, the plot.
   const auto result = bdem::analyse_compression_run(run.rows(), cfg.protocol, test.rig->height0(), cfg.eps_c);
   bdem::write_cycles_csv(folder.work() / "cycles.csv", result.cycles);
-  const bdem::CompressionRunFacts facts{.program = "cyclic_compression",
+  const bdem::CompressionRunFacts facts{.program = BDEM_DRIVER_KIND "_compression",
                                         .stopped = stopped,
                                         .resumed = resuming,
                                         .threads = threads,
@@ -103,7 +114,7 @@ int run(int argc, char** argv) {
   const auto summary = bdem::compression_summary_json(facts, cfg, test, counts, result,
                                                       bdem::stored_compression_source(folder), sample);
   bdem::write_file_atomically(folder.work() / "summary.json", summary.dump(2) + "\n");
-  bdem::write_stress_strain_plot(folder.work(), "Cyclic", "cyclic");
+  bdem::write_stress_strain_plot(folder.work(), BDEM_DRIVER_TITLE, BDEM_DRIVER_KIND);
 
   // 6. Publish: DIR's outputs are replaced at once (a stopped run keeps
   //    its work folder there, for --resume DIR).
