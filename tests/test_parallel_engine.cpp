@@ -6,7 +6,7 @@
 //    across owners evaluated as ghosts), the same again on a second
 //    2-thread run, and 2 threads with the automatic choice (its trial
 //    alternates the two-pass gather and the owned pass over the first
-//    steps); also with a boundary that has no parts;
+//    steps); also with a second boundary besides the rig's;
 //  * a thread's integration that begins inside a block (its per-particle
 //    terms) gives the block's one-thread sums;
 //  * the bond kernel's vector widths give the bits of the scalar kernel;
@@ -81,7 +81,7 @@ struct Outcome {
 
 // split_fraction > 0: the owned pass starts with that share of the bond
 // blocks on thread 0 (Simulation::set_owned_split); rebalance: whether the
-// team may move it; confine: a plain boundary (no parts) besides the rig's,
+// team may move it; confine: a plain boundary besides the rig's,
 // which pushes the particles of the outer shell towards the axis, so the
 // team must run the boundaries between the forces and the integration.
 // drive: runs the steps instead of sim.run(steps).
@@ -222,7 +222,7 @@ void thread_count_independence() {
 }
 
 // run_while keeps a team in one OpenMP region from step to step
-// (Simulation::team_region): the bits of a loop of step(), which forks a
+// (parallel/team_region.hpp): the bits of a loop of step(), which forks a
 // region each step; more() runs once after every step, and a change it
 // makes to the particles reaches the next step (the halo rows are copied
 // at each step's start); an exception it throws leaves the region and the
@@ -280,7 +280,7 @@ void run_while_region() {
   CHECK(same(resumed, region));
 }
 
-// A boundary without parts (it changes forces) keeps the team's one-thread
+// A second boundary (it changes forces) runs in the team's one-thread
 // section before the integration: the same bits as one thread.
 void plain_boundary_in_team() {
   const std::uint64_t steps = 600;
@@ -314,7 +314,7 @@ void owned_split_independence() {
 
 // A team thread whose particles begin inside a block integrates them with
 // Leapfrog::advance_block's per-particle terms, added after the sums of the
-// block's first part (Simulation::integrate_run): the same particles and
+// block's first part (TeamForcePass::integrate_run): the same particles and
 // the same block sums, bit for bit, as the whole block at once, at every
 // vector width and wherever the block is cut.
 void integrator_terms() {
@@ -417,8 +417,8 @@ void platen_scan() {
     set_threads(1);
     return std::tuple{q, ws, platen.force(), platen.stored_energy(), platen.touching()};
   };
-  // The team form: uneven parts (one empty, one across a 65536-particle
-  // block of the sums), as a team's threads would scan them.
+  // In parts: uneven ones (one empty, one across a 65536-particle block of
+  // the sums), scanned out of order.
   auto run_parts = [&] {
     ParticleStore<double> q = p;
     Platen<Law> platen(0.001, +1, {30e9, 0.3, 0.2});
@@ -549,10 +549,10 @@ void reorder_invariance() {
   CHECK(worst < 1e-9 * scale);
   // A boundary that keeps particle indices cannot follow a reorder.
   CHECK_THROWS_WITH(sorted->reorder_particles(), "reorder handler");
-  // A boundary's team parts come as a pair.
+  // A boundary's runs come as a pair.
   Sim::Boundary half{[](Sim&) {}};
-  half.apply_part = [](Sim&, std::size_t, std::size_t, std::size_t) {};
-  CHECK_THROWS_WITH(plain->add_boundary(half), "prepare_parts and apply_part");
+  half.apply_run = [](Sim&, std::size_t, std::size_t, std::size_t) {};
+  CHECK_THROWS_WITH(plain->add_boundary(half), "prepare_runs and apply_run");
 }
 
 // Reordering mid-run keeps each contact's history (by original pair).

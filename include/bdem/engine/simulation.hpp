@@ -66,22 +66,26 @@ public:
   using Bonds = BondStore<S, typename BondLawType::State>;
   using Contacts = ContactStore<S>;
 
-  // A boundary adds forces after bonds and contacts; it may also add the
-  // stiffness it imposes on particles, for the time-step estimate, and
-  // follow a particle reordering (new index k = old order[k]); one that
-  // keeps particle indices and has no `reorder` forbids reordering.
+  // A boundary adds forces after bonds and contacts, before the
+  // integration; it may also add the stiffness it imposes on particles, for
+  // the time-step estimate, and follow a particle reordering (new index k =
+  // old order[k]); one that keeps particle indices and has no `reorder`
+  // forbids reordering.
   struct Boundary {
     std::function<void(Simulation&)> apply;
     std::function<void(const Simulation&, std::vector<S>&)> add_stiffness = {};
     std::function<void(Simulation&, const std::vector<Index>&)> reorder = {};
-    // Optional: the per-particle work in parts over ascending runs of
-    // particles: prepare_parts(sim, parts) once, then apply_part(sim, part,
-    // k0, k1) for each run, in any order and at once, after the runs'
-    // forces are complete; then apply(sim), which then only sums the parts.
-    std::function<void(Simulation&, std::size_t)> prepare_parts = {};
-    std::function<void(Simulation&, std::size_t, std::size_t, std::size_t)> apply_part = {};
-    // With parts: apply() after them reads and writes no particle (it sums
-    // the parts and moves the boundary): it may run after the integration.
+    // Optional, for a boundary that acts particle by particle: that work in
+    // runs of particles. prepare_runs(sim, runs) once, then apply_run(sim,
+    // run, k0, k1) for runs [k0, k1) that ascend with `run` and cover the
+    // particles (in any order, or at once), each once the forces on its
+    // particles are complete; then apply(sim), which completes the step
+    // from the runs' results. Any cut must give the same bits (the engine
+    // cuts as it likes: one run, or one per thread of a team).
+    std::function<void(Simulation&, std::size_t)> prepare_runs = {};
+    std::function<void(Simulation&, std::size_t, std::size_t, std::size_t)> apply_run = {};
+    // With runs: apply() then reads and writes no particle (it sums the
+    // runs and moves the boundary), so it may run after the integration.
     bool sums_only = false;
   };
 
@@ -135,8 +139,8 @@ public:
     require(settings_.reorder_distance == S(0) || bool(boundary.reorder),
             "boundary reorder handler", 0,
             "settings.reorder_distance > 0 needs boundaries that follow a reordering");
-    require(bool(boundary.prepare_parts) == bool(boundary.apply_part), "boundary parts", 0,
-            "prepare_parts and apply_part come together (or neither)");
+    require(bool(boundary.prepare_runs) == bool(boundary.apply_run), "boundary runs", 0,
+            "prepare_runs and apply_run come together (or neither)");
     boundaries_.push_back(std::move(boundary));
   }
   void add_boundary(std::function<void(Simulation&)> apply) {
@@ -371,20 +375,20 @@ private:
                           auto& self = *static_cast<Simulation*>(sim);
                           for (auto& boundary : self.boundaries_) boundary.apply(self);
                         }};
-    calls.prepare_parts = [](void* sim, std::size_t parts) {
+    calls.prepare_runs = [](void* sim, std::size_t runs) {
       auto& self = *static_cast<Simulation*>(sim);
       for (auto& boundary : self.boundaries_)
-        if (boundary.apply_part) boundary.prepare_parts(self, parts);
+        if (boundary.apply_run) boundary.prepare_runs(self, runs);
     };
-    calls.apply_part = [](void* sim, std::size_t part, std::size_t k0, std::size_t k1) {
+    calls.apply_run = [](void* sim, std::size_t run, std::size_t k0, std::size_t k1) {
       auto& self = *static_cast<Simulation*>(sim);
       for (auto& boundary : self.boundaries_)
-        if (boundary.apply_part) boundary.apply_part(self, part, k0, k1);
+        if (boundary.apply_run) boundary.apply_run(self, run, k0, k1);
     };
-    calls.parts = std::any_of(boundaries_.begin(), boundaries_.end(),
-                              [](const Boundary& b) { return bool(b.apply_part); });
+    calls.runs = std::any_of(boundaries_.begin(), boundaries_.end(),
+                             [](const Boundary& b) { return bool(b.apply_run); });
     calls.sums_only = std::all_of(boundaries_.begin(), boundaries_.end(),
-                                  [](const Boundary& b) { return b.apply_part && b.sums_only; });
+                                  [](const Boundary& b) { return b.apply_run && b.sums_only; });
     return {particles_,  bonds_,     contacts_,          table_,
             bond_pass_,  contact_pass_, breakage_,       energy_,
             time_step_,  bond_rows_, bond_energy_stale_, calls,

@@ -33,15 +33,16 @@
 
 namespace bdem {
 
-// The boundaries of a step, called back into the engine (not owned).
+// The boundaries of a step, called back into the engine (not owned): the
+// runs of those that act particle by particle (Simulation::Boundary), then
+// every boundary's apply(), in order, on one thread.
 struct BoundaryCalls {
   void* engine = nullptr;
-  void (*apply)(void* engine) = nullptr;  // every boundary, in order, on one thread
-  // The boundaries' optional per-particle parts (Simulation::Boundary).
-  void (*prepare_parts)(void* engine, std::size_t parts) = nullptr;
-  void (*apply_part)(void* engine, std::size_t part, std::size_t k0, std::size_t k1) = nullptr;
-  bool parts = false;      // some boundary has parts
-  bool sums_only = false;  // every boundary has parts and its apply() only sums them
+  void (*apply)(void* engine) = nullptr;
+  void (*prepare_runs)(void* engine, std::size_t runs) = nullptr;
+  void (*apply_run)(void* engine, std::size_t run, std::size_t k0, std::size_t k1) = nullptr;
+  bool runs = false;       // some boundary acts in runs
+  bool sums_only = false;  // every boundary acts in runs, and its apply() then only sums them
 };
 
 // What an executor works on for one step, and the engine-side operations

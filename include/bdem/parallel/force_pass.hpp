@@ -76,6 +76,8 @@ template <class Model>
 class ForcePass {
 public:
   using S = typename Model::Scalar;
+  static_assert(ForcePassExecutor<SerialScatter<Model>, Model> &&
+                ForcePassExecutor<GatherTeam<Model>, Model> && ForcePassExecutor<OwnedTeam<Model>, Model>);
   using TeamStep = typename TeamForcePass<Model>::Step;
 
   // Below this many bonds + contacts per thread the forces run on one thread.

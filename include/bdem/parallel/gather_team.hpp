@@ -98,6 +98,7 @@ private:
     for (std::size_t k = 0; k < s.contact_blocks; ++k) this->contacts(s, k);
     if (!this->broken_[0].empty()) this->breakage(s);
     gather(s, 0, s.n);
+    this->boundary_run(s, 0, 0, s.n);
     this->boundaries(s);
     this->integrate_run(s, 0, 0, s.n);
   }

@@ -34,7 +34,8 @@ public:
   void set_split(std::vector<std::size_t> split) { routes_.set_split(std::move(split)); }
   const std::vector<std::size_t>& split() const { return routes_.split(); }
 
-  // (two threads at least: one thread runs GatherTeam or SerialScatter)
+  // (ForcePass runs one thread as SerialScatter or GatherTeam; alone, the
+  // owned team of one thread owns every particle and bond)
   Step start(ForcePassParts<Model>& f) {
     Step s = this->begin(f);
     const std::size_t T = std::size_t(s.threads);
@@ -98,7 +99,7 @@ public:
 
   StepReport<S> step(ForcePassParts<Model>& f, PhaseClock& clock) {
     Step s = start(f);
-    this->run(s, [] {}, [&](std::size_t t) { thread(s, t); });
+    this->run(s, [&] { thread(s, 0); }, [&](std::size_t t) { thread(s, t); });
     return finish(s, clock);
   }
 

@@ -38,7 +38,12 @@ public:
     f.template contact_block<true>(active.data(), 0, active.size());
     f.book_contacts();
     clock.lap(PhaseTimes::contacts);
-    f.boundaries.apply(f.boundaries.engine);
+    const BoundaryCalls& b = f.boundaries;
+    if (b.runs) {  // (one run: every particle)
+      b.prepare_runs(b.engine, 1);
+      b.apply_run(b.engine, 0, 0, f.particles.size());
+    }
+    b.apply(b.engine);
     clock.lap(PhaseTimes::boundaries);
     return Model::Integrator::advance(f.particles, f.dt(), f.integ);
   }

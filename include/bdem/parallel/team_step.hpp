@@ -5,11 +5,13 @@
 // active list run side by side, then (only in a step that broke bonds) one
 // thread records the breakages and evaluates the contacts they free, then
 // every particle gathers its forces, one thread runs the boundaries, and
-// the team integrates. Two waits (SpinBarrier) in a step without breakage,
-// besides the region's own fork and join (or the region loop's two waits,
-// team_region.hpp); one when every boundary runs in parts and then only
-// sums them (BoundaryCalls::sums_only): the team then integrates at once,
-// and the sums run after the join.
+// the team integrates. Three waits (SpinBarrier) in a step without
+// breakage (after the pass, and around the boundaries), besides the
+// region's own fork and join (or the region loop's two waits,
+// team_region.hpp); one when every boundary acts in runs (each thread runs
+// them on its own particles) and then only sums them
+// (BoundaryCalls::sums_only): the team then integrates at once, and the
+// sums run after the join.
 #include <bdem/core/error.hpp>
 #include <bdem/core/parallel.hpp>
 #include <bdem/engine/phase_timer.hpp>
@@ -123,10 +125,8 @@ protected:
     integrator_partial_.resize(4 * s.particle_blocks);
     f.breakage.clear();
     if (integrator_tails_.size() < std::size_t(threads)) integrator_tails_.resize(std::size_t(threads));
-    if (threads > 1) {
-      if (f.boundaries.parts) f.boundaries.prepare_parts(f.boundaries.engine, std::size_t(threads));
-      s.late_boundaries = f.boundaries.sums_only;
-    }
+    if (f.boundaries.runs) f.boundaries.prepare_runs(f.boundaries.engine, std::size_t(threads));
+    s.late_boundaries = threads > 1 && f.boundaries.sums_only;
     return s;
   }
   // The shares by particle blocks (scratch_; share_blocks() publishes them).
@@ -294,12 +294,12 @@ protected:
       (void)s, (void)t, (void)p0, (void)p1;
     }
   }
-  // The end of thread t's step after its gather: the boundaries' parts,
-  // the boundaries (one thread, between two waits, unless they only sum
-  // their parts: then after the region) and the integration of its run.
+  // The end of thread t's step after its gather: the boundaries' run on
+  // its particles, the boundaries (one thread, between two waits, unless
+  // they only sum their runs: then after the region) and the integration.
   void after_gather(Step& s, std::size_t t, std::size_t p0, std::size_t p1) {
     const unsigned threads = unsigned(s.threads);
-    if (s.f.boundaries.parts) s.f.boundaries.apply_part(s.f.boundaries.engine, t, p0, p1);
+    boundary_run(s, t, p0, p1);
     if (!s.late_boundaries) {
       barrier_.wait(threads);
       if (t == 0) boundaries(s);
@@ -308,6 +308,10 @@ protected:
       s.t_gathered = std::chrono::steady_clock::now();
     }
     integrate_run(s, t, p0, p1);
+  }
+  // The boundaries' run t on particles [p0, p1) (their forces complete).
+  static void boundary_run(Step& s, std::size_t t, std::size_t p0, std::size_t p1) {
+    if (s.f.boundaries.runs) s.f.boundaries.apply_run(s.f.boundaries.engine, t, p0, p1);
   }
   // The serial end: the boundaries left for after the region, the
   // integrator's sums in block order, the clock of the step.
@@ -328,7 +332,7 @@ protected:
       // boundaries and the integration to their own phases.)
       const double boundary_s = std::chrono::duration<double>(s.t_boundaries - s.t_forces).count();
       // (after t_boundaries, or, with the boundaries run last, after the
-      // gather and parts of thread 0 less the boundaries)
+      // gather and run of thread 0 less the boundaries)
       const auto now = std::chrono::steady_clock::now();
       const double rest_s =
           s.t_gathered != decltype(s.t_gathered){}

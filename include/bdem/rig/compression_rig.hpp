@@ -109,6 +109,8 @@ public:
         require(!bottom_glue_.contains(k), "rig glue_depth", depth,
                 detail::concat("particle ", k, " would be glued to both platens (height ", height0_, " m)"));
     }
+    // The platens act particle by particle: in runs (Platen::prepare,
+    // scan, finish), which apply() sums.
     sim.add_boundary(typename Sim::Boundary{
         [this](Sim& s) { apply(s); },
         [this](const Sim& s, std::vector<S>& k) {
@@ -116,15 +118,14 @@ public:
           top_.add_stiffness(s.particles(), k);
         },
         {},
-        [this](Sim& s, std::size_t parts) {
-          bottom_.prepare(s.particles().size(), parts, s.motion());
-          top_.prepare(s.particles().size(), parts, s.motion());
-          part_dt_ = s.time_step();
-          parted_ = true;
+        [this](Sim& s, std::size_t runs) {
+          bottom_.prepare(s.particles().size(), runs, s.motion());
+          top_.prepare(s.particles().size(), runs, s.motion());
+          run_dt_ = s.time_step();
         },
-        [this](Sim& s, std::size_t part, std::size_t k0, std::size_t k1) {
-          bottom_.scan(s.particles(), part_dt_, part, k0, k1);
-          top_.scan(s.particles(), part_dt_, part, k0, k1);
+        [this](Sim& s, std::size_t run, std::size_t k0, std::size_t k1) {
+          bottom_.scan(s.particles(), run_dt_, run, k0, k1);
+          top_.scan(s.particles(), run_dt_, run, k0, k1);
         },
         // (the glue writes particles in apply(): before the integration)
         !glued_});
@@ -254,11 +255,8 @@ private:
 
   void apply(Sim& sim) {
     const S dt = sim.time_step();
-    // (after a team's parts, only their sums)
-    auto [w_bottom, slip_bottom] =
-        parted_ ? bottom_.finish() : bottom_.apply(sim.particles(), dt, sim.motion());
-    auto [w_top, slip_top] = parted_ ? top_.finish() : top_.apply(sim.particles(), dt, sim.motion());
-    parted_ = false;
+    auto [w_bottom, slip_bottom] = bottom_.finish();  // (the sums of the runs)
+    auto [w_top, slip_top] = top_.finish();
     sim.add_boundary_work(w_bottom + w_top);
     sim.add_friction_dissipation(slip_bottom + slip_top);
     sim.set_boundary_stored_energy(platen_stored_energy());
@@ -300,8 +298,7 @@ private:
   S segment_time_ = 0;
   S ramp_from_ = 0, ramp_to_ = 0;  // platen velocities at the ends of the segment's ramp
   bool changed_ = false;
-  bool parted_ = false;  // the team scanned the platens in parts this step
-  S part_dt_ = 0;
+  S run_dt_ = 0;  // (the step of the platens' runs)
 };
 
 }  // namespace bdem

@@ -75,13 +75,12 @@ public:
     return finish();
   }
 
-  // The same in parts, for a team that owns contiguous runs of particles
-  // (Simulation's team step): prepare(n, parts) on one thread, then
-  // scan(p, dt, part, k0, k1) by each thread for its ascending run [k0, k1)
-  // (forces on those particles only), then finish() on one thread: sums in
-  // particle order within each fixed block, then over the blocks, however
-  // the runs are cut, so the same bits as apply(); no thread touches
-  // another's particles.
+  // The same in parts over ascending runs of particles (what apply() does
+  // with its blocks): prepare(n, parts), then scan(p, dt, part, k0, k1) for
+  // each run [k0, k1) (forces on those particles only; runs may be scanned
+  // at once), then finish(): sums in particle order within each fixed
+  // block, then over the blocks, however the runs are cut, so the same bits
+  // as apply().
   void prepare(std::size_t n, std::size_t parts, MotionBound<S> motion = unknown_motion()) {
     resize_history(n);
     parts_.resize(parts);
