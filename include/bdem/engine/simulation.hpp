@@ -146,6 +146,8 @@ public:
   void add_boundary(std::function<void(Simulation&)> apply) {
     add_boundary(Boundary{std::move(apply), {}, [](Simulation&, const std::vector<Index>&) {}});
   }
+  // The boundaries, in the order added.
+  const std::vector<Boundary>& boundaries() const { return boundaries_; }
   // Called after every `every`-th step (and never more often).
   void add_observer(std::uint64_t every, std::function<void(const Simulation&)> observer) {
     require(every > 0, "observer interval", every, "must be >= 1");
@@ -371,27 +373,9 @@ private:
     return forces_.threads(max_threads, interactions());
   }
   ForcePassParts<Model> force_parts(int threads) {
-    BoundaryCalls calls{this, [](void* sim) {
-                          auto& self = *static_cast<Simulation*>(sim);
-                          for (auto& boundary : self.boundaries_) boundary.apply(self);
-                        }};
-    calls.prepare_runs = [](void* sim, std::size_t runs) {
-      auto& self = *static_cast<Simulation*>(sim);
-      for (auto& boundary : self.boundaries_)
-        if (boundary.apply_run) boundary.prepare_runs(self, runs);
-    };
-    calls.apply_run = [](void* sim, std::size_t run, std::size_t k0, std::size_t k1) {
-      auto& self = *static_cast<Simulation*>(sim);
-      for (auto& boundary : self.boundaries_)
-        if (boundary.apply_run) boundary.apply_run(self, run, k0, k1);
-    };
-    calls.runs = std::any_of(boundaries_.begin(), boundaries_.end(),
-                             [](const Boundary& b) { return bool(b.apply_run); });
-    calls.sums_only = std::all_of(boundaries_.begin(), boundaries_.end(),
-                                  [](const Boundary& b) { return b.apply_run && b.sums_only; });
     return {particles_,  bonds_,     contacts_,          table_,
             bond_pass_,  contact_pass_, breakage_,       energy_,
-            time_step_,  bond_rows_, bond_energy_stale_, calls,
+            time_step_,  bond_rows_, bond_energy_stale_, BoundaryCalls::of(*this),
             timing_ ? &times_ : nullptr, step_, time_, threads,
             IntegratorSettings<S>{settings_.local_damping, settings_.gravity, bond_pass_.vector_width()}};
   }

@@ -26,6 +26,7 @@
 #include <bdem/engine/time_step_control.hpp>
 #include <bdem/integrate/concepts.hpp>
 
+#include <algorithm>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
@@ -43,6 +44,30 @@ struct BoundaryCalls {
   void (*apply_run)(void* engine, std::size_t run, std::size_t k0, std::size_t k1) = nullptr;
   bool runs = false;       // some boundary acts in runs
   bool sums_only = false;  // every boundary acts in runs, and its apply() then only sums them
+
+  // The calls of sim's boundaries (Sim::boundaries(): its Boundary list, in order).
+  template <class Sim>
+  static BoundaryCalls of(Sim& sim) {
+    BoundaryCalls c{&sim};
+    c.apply = [](void* e) {
+      Sim& s = *static_cast<Sim*>(e);
+      for (auto& b : s.boundaries()) b.apply(s);
+    };
+    c.prepare_runs = [](void* e, std::size_t runs) {
+      Sim& s = *static_cast<Sim*>(e);
+      for (auto& b : s.boundaries())
+        if (b.apply_run) b.prepare_runs(s, runs);
+    };
+    c.apply_run = [](void* e, std::size_t run, std::size_t k0, std::size_t k1) {
+      Sim& s = *static_cast<Sim*>(e);
+      for (auto& b : s.boundaries())
+        if (b.apply_run) b.apply_run(s, run, k0, k1);
+    };
+    const auto& list = sim.boundaries();
+    c.runs = std::any_of(list.begin(), list.end(), [](const auto& b) { return bool(b.apply_run); });
+    c.sums_only = std::all_of(list.begin(), list.end(), [](const auto& b) { return b.apply_run && b.sums_only; });
+    return c;
+  }
 };
 
 // What an executor works on for one step, and the engine-side operations
