@@ -81,8 +81,8 @@ struct BondBatchInput {
 #pragma GCC diagnostic ignored "-Wpsabi"  // (see pair_kinematics_lanes)
 // Bonds b .. b + n (1 <= n <= 16; or list[b .. b + n)) into slots 0 .. n;
 // lanes past n repeat the last bond (computed, never used). Halo: particle
-// indices may name halo rows (BondBatchInput::halo_from).
-template <class L, bool Halo = false>
+// indices j (and i, with HaloI) may name halo rows (BondBatchInput::halo_from).
+template <class L, bool Halo = false, bool HaloI = true>
 inline void bond_batch_kinematics(const BondBatchInput& in, std::size_t b, std::size_t n,
                                   BondBatch& out) {
   constexpr int W = L::width;
@@ -95,7 +95,7 @@ inline void bond_batch_kinematics(const BondBatchInput& in, std::size_t b, std::
       const Index i = in.i[c], j = in.j[c];
       bond_of[l] = c;
       if constexpr (Halo) {
-        const bool hi = i >= in.halo_from, hj = j >= in.halo_from;
+        const bool hi = HaloI && i >= in.halo_from, hj = j >= in.halo_from;
         const std::size_t ri = hi ? i - in.halo_from : i, rj = hj ? j - in.halo_from : j;
         pair[l] = {(hi ? in.halo_x : in.x) + ri, (hj ? in.halo_x : in.x) + rj,
                    (hi ? in.halo_v : in.v) + ri, (hj ? in.halo_v : in.v) + rj,
@@ -173,6 +173,11 @@ inline void bond_batch_forces(BondBatch& out, std::size_t n) {
                                              std::size_t n, BondBatch& out) {                  \
     bond_batch_kinematics<Lanes<W>, true>(in, b, n, out);                                      \
   }                                                                                            \
+  BDEM_LANES_KERNEL(isa)                                                                       \
+  inline void bond_batch_kinematics_halo_j_##W(const BondBatchInput& in, std::size_t b,         \
+                                               std::size_t n, BondBatch& out) {                \
+    bond_batch_kinematics<Lanes<W>, true, false>(in, b, n, out);                               \
+  }                                                                                            \
   BDEM_LANES_KERNEL(isa) inline void bond_batch_forces_##W(BondBatch& out, std::size_t n) {    \
     bond_batch_forces<Lanes<W>>(out, n);                                                       \
   }
@@ -211,7 +216,9 @@ struct BondBatchKernels {
   void (*kinematics)(const BondBatchInput&, std::size_t, std::size_t, BondBatch&) = nullptr;
   void (*forces)(BondBatch&, std::size_t) = nullptr;
   unsigned width = 1;  // 1: none (the caller's scalar path)
+  // (i and j may name halo rows; only j)
   void (*kinematics_halo)(const BondBatchInput&, std::size_t, std::size_t, BondBatch&) = nullptr;
+  void (*kinematics_halo_j)(const BondBatchInput&, std::size_t, std::size_t, BondBatch&) = nullptr;
 };
 
 // The kernels of `width` lanes (0: the widest this machine runs; 1: none).
@@ -222,10 +229,16 @@ inline BondBatchKernels bond_batch_kernels(unsigned width) {
                          "; 1, 2, 4 or 8 lanes of doubles)"));
 #if defined(BDEM_HAS_LANES)
   switch (width) {
-    case 2: return {&bond_batch_kinematics_2, &bond_batch_forces_2, 2, &bond_batch_kinematics_halo_2};
+    case 2:
+      return {&bond_batch_kinematics_2, &bond_batch_forces_2, 2, &bond_batch_kinematics_halo_2,
+              &bond_batch_kinematics_halo_j_2};
 #if defined(BDEM_HAS_WIDE_LANES)
-    case 4: return {&bond_batch_kinematics_4, &bond_batch_forces_4, 4, &bond_batch_kinematics_halo_4};
-    case 8: return {&bond_batch_kinematics_8, &bond_batch_forces_8, 8, &bond_batch_kinematics_halo_8};
+    case 4:
+      return {&bond_batch_kinematics_4, &bond_batch_forces_4, 4, &bond_batch_kinematics_halo_4,
+              &bond_batch_kinematics_halo_j_4};
+    case 8:
+      return {&bond_batch_kinematics_8, &bond_batch_forces_8, 8, &bond_batch_kinematics_halo_8,
+              &bond_batch_kinematics_halo_j_8};
 #endif
     default: break;
   }

@@ -229,8 +229,19 @@ public:
         // order. The same operations per bond as one(): bit-identical.
         const BondBatchInput in{bi,     bj,   x,         v,         w,         branch,
                                 length0, shear, dt, list, to.halo_from, to.halo_x, to.halo_v, to.halo_w};
-        const auto kinematics =
-            halo_pass && to.halo_x ? kernels_.kinematics_halo : kernels_.kinematics;
+        // (a batch that reads no halo row runs the plain kernel: in the
+        // owned pass most bonds of a block that crosses to another thread
+        // do not; an owned bond's i is always the store's)
+        auto reads_halo = [&](std::size_t k0, std::size_t m) {
+          if (!halo_pass || !to.halo_x) return false;
+          bool halo = false;
+          for (std::size_t q = 0; q < m; ++q) {
+            const std::size_t c = bond_at(k0 + q);
+            halo |= bj[c] >= to.halo_from;
+            if constexpr (Pass == BondDelivery::ghost) halo |= bi[c] >= to.halo_from;
+          }
+          return halo;
+        };
         BondBatch t;
         BondFailure failure[BondBatch::size];
         bool crack_face[BondBatch::size];
@@ -244,7 +255,9 @@ public:
             prefetch_bond_rows(B, k + bond_prefetch_distance, Pass, to.rows);
             if (prefetch_partners) prefetch_bond_partners(P, B, bj, k + BondBatch::size, Pass, to);
           }
-          kinematics(in, k, n, t);
+          (!reads_halo(k, n)                 ? kernels_.kinematics
+           : Pass == BondDelivery::ghost ? kernels_.kinematics_halo
+                                         : kernels_.kinematics_halo_j)(in, k, n, t);
           const unsigned by_law =
               lanes_ ? lanes_(lanes_table_, pair, lane_state, list, k, n, t) : (1u << n) - 1;
           for (std::size_t q = 0; q < n; ++q) {
