@@ -393,7 +393,8 @@ ParticleStore<double> random_slab(int n, std::mt19937_64& rng) {
   return p;
 }
 
-// The platen on a large random set: its blocks run on a team.
+// The platen on a large random set: apply() on 1 and 2 threads and scans
+// in uneven runs out of order give the same bits.
 void platen_scan() {
   using Law = LinearContact<double>;
   std::mt19937_64 rng(5);

@@ -10,8 +10,8 @@
 //
 // Why batches: the kinematics of one bond is a chain of dependent square
 // roots and divisions; W lanes and several groups per batch give the core
-// independent chains to overlap. On the VM of docs/PERFORMANCE.md a
-// division plus a square root costs the same time at 2, 4 and 8 lanes.
+// independent chains to overlap (the cost of a division plus a square root
+// at 2, 4 and 8 lanes: docs/PERFORMANCE.md).
 #include <bdem/core/error.hpp>
 #include <bdem/core/law_state_column.hpp>
 #include <bdem/core/lanes.hpp>

@@ -36,8 +36,8 @@ inline void prefetch_rows([[maybe_unused]] const T* p) {
 
 // Hints the one or two cache lines that the row *p spans: a row of a
 // column read at random, e.g. a particle by index (a 24-byte row spans two
-// lines one time in four; the second hint gained 6-7 % at 1e5 and 1e6
-// particles, docs/PERFORMANCE.md, section 2.11).
+// lines one time in four; what the second hint gains is measured in
+// docs/PERFORMANCE.md, section 2.11).
 template <bool ForWrite = false, class T>
 inline void prefetch_row([[maybe_unused]] const T* p) {
   static_assert(sizeof(T) <= cache_line);

@@ -39,7 +39,7 @@ struct TeamRoutes {
   Bonds ghosts_before, ghosts_after;
   // Per block of t's rows: every bond's two particles are t's, so the
   // block runs as BondDelivery::direct (the same additions without the
-  // owner tests: about 2 % of the pass, docs/PERFORMANCE.md, section 2.15).
+  // owner tests; measured in docs/PERFORMANCE.md, section 2.15).
   std::vector<std::uint8_t> whole_block;
   // The halo: t copies its particles push_from[k] (position, velocity,
   // spin) to the halo rows push_to[k], where another thread reads them in
@@ -78,8 +78,8 @@ public:
   // split, and by how much the slowest may exceed the mean before it does,
   // in bond blocks of its own time: moving one block off the slowest
   // thread changes its excess by about one block, so a move helps when the
-  // excess is over half a block (a fixed 4 % left 3.4 % imbalances in
-  // place, docs/PERFORMANCE.md 2.16).
+  // excess is over half a block (a fixed fraction of the step left
+  // imbalances of its own size in place, docs/PERFORMANCE.md 2.16).
   static constexpr std::uint32_t rebalance_interval = 128;
   static constexpr double rebalance_threshold = 0.75;
 
@@ -199,7 +199,7 @@ public:
   // Thread t copies its particles' rows into the halo rows others read
   // (past the cache: the reader's core holds these rows from the step
   // before, and an ordinary store would fetch each line back from it
-  // first; 1-2 % of the default two-thread step, docs/PERFORMANCE.md 2.15).
+  // first; measured in docs/PERFORMANCE.md 2.15).
   void push_halo(const ParticleStore<S>& P, std::size_t t) {
     const Routes& r = routes_[t];
     const Vec3Column<S>* from[3] = {&P.position, &P.velocity, &P.spin};

@@ -6,7 +6,8 @@
 // it records the force it exerts, the work it does on the sample and the
 // elastic energy of its contacts. Each particle's shear displacement on
 // the platen is kept while it touches and reset when it leaves. The scan
-// over the particles runs on a team for large samples (core/parallel.hpp).
+// knows nothing of threads: an executor that runs a step on a team calls
+// it in runs of particles (prepare, scan, finish), one per thread.
 // Given a bound on the particles' motion (Simulation::motion()), it scans
 // only the particles that were within a band of it at its last full scan,
 // until the platen's and the particles' moves could have closed the band:
@@ -66,12 +67,10 @@ public:
   std::pair<S, S> apply(ParticleStore<S>& p, S dt, MotionBound<S> motion = unknown_motion()) {
     // Fixed blocks (a sample below `block` particles is one block, summed in
     // particle order), one part each; block sums added in order (finish):
-    // the same result on any number of threads.
+    // the bits of any cut into runs.
     const std::size_t n = p.size(), blocks = block_count(n, block);
     prepare(n, blocks, motion);
-    for_blocks(
-        n, team_size(n, parallel_min_particles),
-        [&](std::size_t k, std::size_t k0, std::size_t k1) { scan(p, dt, k, k0, k1); }, block);
+    for (std::size_t k = 0; k < blocks; ++k) scan(p, dt, k, k * block, std::min(n, (k + 1) * block));
     return finish();
   }
 
@@ -193,7 +192,6 @@ public:
 
 private:
   static constexpr std::size_t block = 65536;
-  static constexpr std::size_t parallel_min_particles = 32768;
 
   static MotionBound<S> unknown_motion() { return {std::numeric_limits<S>::infinity(), 0}; }
 
