@@ -3,13 +3,13 @@
 // value ...` in LAMMPS (and for writing those lines from a bdem model).
 // Names are the Params members of the law headers, as in bdem's parameter
 // files; a name not given keeps the law's default.
-#include <bdem/laws/cpm_bond.hpp>
-#include <bdem/laws/cyclic_damage_bond.hpp>
+#include <bdem/laws/param_fields.hpp>
 
 #include <cstdio>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace bdem::lammps {
@@ -29,67 +29,63 @@ inline std::string number_word(double x) {
 }
 
 namespace detail {
-template <class Params>
-Field<Params> number(const char* name, double Params::*m) {
-  return {name, [m](Params& p, const std::string& v) { p.*m = std::stod(v); },
-          [m](const Params& p) { return number_word(p.*m); }};
+// One field's value from its word: a number checked against its range, a
+// flag yes/no (or 1/0), an enumeration by its name.
+template <class T, class Allowed>
+void assign(T& m, const std::string& key, const std::string& v, const Allowed& allowed) {
+  if constexpr (std::is_same_v<T, bool>) {
+    if (v != "yes" && v != "no" && v != "1" && v != "0")
+      throw std::invalid_argument(key + " must be yes or no, not " + v);
+    m = v == "yes" || v == "1";
+  } else if constexpr (std::is_enum_v<T>) {
+    std::string list;
+    for (std::size_t k = 0; k < allowed.size(); ++k) {
+      if (v == allowed[k]) {
+        m = T(k);
+        return;
+      }
+      list += std::string(k ? " or " : "") + allowed[k];
+    }
+    throw std::invalid_argument(key + " must be " + list + ", not " + v);
+  } else {
+    const double x = std::is_integral_v<T> ? double(std::stol(v)) : std::stod(v);
+    if (!allowed.contains(x)) throw std::invalid_argument(key + " = " + v + " is outside " + allowed.text());
+    m = T(x);
+  }
 }
-template <class Params>
-Field<Params> flag(const char* name, bool Params::*m) {
-  return {name,
-          [m, name](Params& p, const std::string& v) {
-            if (v != "yes" && v != "no" && v != "1" && v != "0")
-              throw std::invalid_argument(std::string(name) + " must be yes or no, not " + v);
-            p.*m = v == "yes" || v == "1";
-          },
-          [m](const Params& p) { return std::string(p.*m ? "yes" : "no"); }};
+
+template <class T, class Allowed>
+std::string word(const T& m, const Allowed& allowed) {
+  if constexpr (std::is_same_v<T, bool>) return m ? "yes" : "no";
+  else if constexpr (std::is_enum_v<T>) return allowed[std::size_t(m)];
+  else if constexpr (std::is_integral_v<T>) return std::to_string(m);
+  else return number_word(double(m));
 }
 }  // namespace detail
 
-template <class Law>
-std::vector<Field<typename Law::Params>> law_fields();
-
-template <>
-inline std::vector<Field<CyclicDamageBond<double>::Params>> law_fields<CyclicDamageBond<double>>() {
-  using P = CyclicDamageBond<double>::Params;
-  using detail::flag;
-  using detail::number;
-  std::vector<Field<P>> f{
-      number("E_b", &P::E_b), number("alpha", &P::alpha), number("sigma_t", &P::sigma_t),
-      number("tension_softening", &P::tension_softening), number("sigma_c", &P::sigma_c),
-      number("compression_softening", &P::compression_softening), number("rho_c", &P::rho_c),
-      number("cohesion", &P::cohesion), number("mu_b", &P::mu_b),
-      number("shear_softening", &P::shear_softening), number("mu_r", &P::mu_r), number("w_c", &P::w_c),
-      number("compression_elastic_limit", &P::compression_elastic_limit),
-      number("compression_plastic_fraction", &P::compression_plastic_fraction),
-      number("tension_residual_opening", &P::tension_residual_opening),
-      number("residual_compaction", &P::residual_compaction), flag("crack_faces", &P::crack_faces),
-      flag("cohesion_from_strength", &P::cohesion_from_strength),
-      number("break_tolerance", &P::break_tolerance)};
-  f.push_back({"softening",
-               [](P& p, const std::string& v) {
-                 if (v != "linear" && v != "exponential")
-                   throw std::invalid_argument("softening must be linear or exponential, not " + v);
-                 p.softening = v == "linear" ? SofteningShape::linear : SofteningShape::exponential;
-               },
-               [](const P& p) { return std::string(to_string(p.softening)); }});
-  return f;
-}
-
-template <>
-inline std::vector<Field<CpmBond<double>::Params>> law_fields<CpmBond<double>>() {
-  using P = CpmBond<double>::Params;
-  using detail::flag;
-  using detail::number;
-  return {number("young", &P::young), number("poisson", &P::poisson), number("sigmaT", &P::sigmaT),
-          number("tanFrictionAngle", &P::tanFrictionAngle), number("epsCrackOnset", &P::epsCrackOnset),
-          number("relDuctility", &P::relDuctility),
-          {"damLaw", [](P& p, const std::string& v) { p.damLaw = std::stoi(v); },
-           [](const P& p) { return std::to_string(p.damLaw); }},
-          number("omegaThreshold", &P::omegaThreshold),
-          number("epsSoft", &P::epsSoft), number("relKnSoft", &P::relKnSoft),
-          number("equivStrainShearContrib", &P::equivStrainShearContrib),
-          flag("neverDamage", &P::neverDamage)};
+// The law's fields (laws/param_fields.hpp), in its order.
+template <NamedParams Law>
+std::vector<Field<typename Law::Params>> law_fields() {
+  using P = typename Law::Params;
+  std::vector<Field<P>> out;
+  P probe{};
+  ParamFields<Law>::visit(probe, [&](const char* name, auto&, const auto&) {
+    const std::string key(name);
+    out.push_back({key,
+                   [key](P& p, const std::string& v) {
+                     ParamFields<Law>::visit(p, [&](const char* n, auto& m, const auto& allowed) {
+                       if (key == n) detail::assign(m, key, v, allowed);
+                     });
+                   },
+                   [key](const P& p) {
+                     std::string w;
+                     ParamFields<Law>::visit(p, [&](const char* n, const auto& m, const auto& allowed) {
+                       if (key == n) w = detail::word(m, allowed);
+                     });
+                     return w;
+                   }});
+  });
+  return out;
 }
 
 // `name value name value ...` onto p; throws on an unknown name.

@@ -8,6 +8,7 @@
 #include <bdem/concrete/options.hpp>
 #include <bdem/concrete/run_config.hpp>
 #include <bdem/io/json_config.hpp>
+#include <bdem/io/law_params_json.hpp>
 #include <bdem/packing/packing.hpp>
 
 #include <algorithm>
@@ -19,36 +20,6 @@
 #include <vector>
 
 namespace bdem {
-
-inline CyclicDamageBond<double>::Params read_bond(config::Section s, CyclicDamageBond<double>::Params p) {
-  using namespace config;
-  p.E_b = s.number("E_b", p.E_b, positive());
-  p.alpha = s.number("alpha", p.alpha, positive());
-  p.sigma_t = s.number("sigma_t", p.sigma_t, positive());
-  p.tension_softening = s.number("tension_softening", p.tension_softening, positive());
-  p.sigma_c = s.number("sigma_c", p.sigma_c, positive());
-  p.compression_softening = s.number("compression_softening", p.compression_softening, positive());
-  p.rho_c = s.number("rho_c", p.rho_c, closed(0, 1));
-  p.cohesion = s.number("cohesion", p.cohesion, positive());
-  p.mu_b = s.number("mu_b", p.mu_b, non_negative());
-  p.shear_softening = s.number("shear_softening", p.shear_softening, positive());
-  p.mu_r = s.number("mu_r", p.mu_r, non_negative());
-  p.w_c = s.number("w_c", p.w_c, closed(0, 1));
-  p.compression_elastic_limit =
-      s.number("compression_elastic_limit", p.compression_elastic_limit, Range{0, 1, false, true});
-  p.compression_plastic_fraction =
-      s.number("compression_plastic_fraction", p.compression_plastic_fraction, closed(0, 1));
-  p.tension_residual_opening =
-      s.number("tension_residual_opening", p.tension_residual_opening, half_open(0, 1));
-  p.residual_compaction = s.number("residual_compaction", p.residual_compaction, non_negative());
-  p.crack_faces = s.boolean("crack_faces", p.crack_faces);
-  p.cohesion_from_strength = s.boolean("cohesion_from_strength", p.cohesion_from_strength);
-  p.break_tolerance = s.number("break_tolerance", p.break_tolerance);
-  const std::string shape =
-      s.choice("softening", to_string(p.softening), {"linear", "exponential"});
-  p.softening = shape == "linear" ? SofteningShape::linear : SofteningShape::exponential;
-  return p;
-}
 
 inline LinearContact<double>::Params read_contact(config::Section s, LinearContact<double>::Params p) {
   using namespace config;
@@ -83,8 +54,8 @@ inline void read_compression_config(const std::string& path, CompressionRunConfi
   }
   {
     auto s = root.section("model");
-    c.model.mortar = read_bond(s.section("mortar"), c.model.mortar);
-    c.model.itz = read_bond(s.section("itz"), c.model.itz);
+    c.model.mortar = read_law_params<CyclicDamageBond<double>>(s.section("mortar"), c.model.mortar);
+    c.model.itz = read_law_params<CyclicDamageBond<double>>(s.section("itz"), c.model.itz);
     c.model.contact = read_contact(s.section("contact"), c.model.contact);
     c.model.platen = read_contact(s.section("platen"), c.model.platen);
     c.model.bonding.gamma = s.number("gamma", c.model.bonding.gamma, positive());
@@ -156,20 +127,6 @@ inline void read_compression_config(const std::string& path, CompressionRunConfi
   }
 }
 
-inline config::Json bond_json(const CyclicDamageBond<double>::Params& p) {
-  using config::Json;
-  return Json{{"E_b", p.E_b}, {"alpha", p.alpha}, {"sigma_t", p.sigma_t},
-              {"tension_softening", p.tension_softening}, {"sigma_c", p.sigma_c},
-              {"compression_softening", p.compression_softening}, {"rho_c", p.rho_c},
-              {"cohesion", p.cohesion}, {"mu_b", p.mu_b}, {"shear_softening", p.shear_softening},
-              {"mu_r", p.mu_r}, {"w_c", p.w_c},
-              {"compression_elastic_limit", p.compression_elastic_limit},
-              {"compression_plastic_fraction", p.compression_plastic_fraction},
-              {"tension_residual_opening", p.tension_residual_opening},
-              {"residual_compaction", p.residual_compaction}, {"crack_faces", p.crack_faces},
-              {"cohesion_from_strength", p.cohesion_from_strength},
-              {"softening", to_string(p.softening)}, {"break_tolerance", p.break_tolerance}};
-}
 inline config::Json contact_json(const LinearContact<double>::Params& p) {
   using config::Json;
   return Json{{"young", p.young}, {"stiffness_ratio", p.stiffness_ratio}, {"friction", p.friction}};
@@ -190,7 +147,8 @@ inline config::Json compression_config_json(const CompressionRunConfig& c, bool 
     j["packing"]["diameter"] = c.packing_diameter;
     j["packing"]["height"] = c.packing_height;
   }
-  j["model"] = Json{{"mortar", bond_json(c.model.mortar)}, {"itz", bond_json(c.model.itz)},
+  j["model"] = Json{{"mortar", law_params_json<CyclicDamageBond<double>>(c.model.mortar)},
+                    {"itz", law_params_json<CyclicDamageBond<double>>(c.model.itz)},
                     {"contact", contact_json(c.model.contact)}, {"platen", contact_json(c.model.platen)},
                     {"gamma", c.model.bonding.gamma}, {"lambda_b", c.model.bonding.lambda_b},
                     {"aggregate_density", c.model.aggregate_density},
