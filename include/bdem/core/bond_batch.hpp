@@ -199,9 +199,12 @@ BDEM_BOND_BATCH_KERNELS(8, "avx512f")
 // rows of the bonds it evaluates (LaneRow: the hot part of a split state,
 // core/law_state_column.hpp), and returns the slots it did not evaluate
 // (bit q: slot q), which the caller passes to the scalar respond(). It must do the scalar operations bit for bit;
-// nullptr when it cannot serve these parameters or this width.
+// nullptr when it cannot serve these parameters or this width. A
+// specialisation says `vector_path = true` (laws/concepts.hpp,
+// BondLawLanesFor); a law with moments has none (the lanes write no moments).
 template <class Law>
 struct BondLawLanes {
+  static constexpr bool vector_path = false;
   struct Table {};
   using Kernel = unsigned (*)(const Table&, const PairIndex* pair, LaneRow<typename Law::State>* state,
                               const Index* list, std::size_t b, std::size_t n, BondBatch& t);

@@ -40,6 +40,13 @@ struct BrokenBond {
 
 template <class S, class State>
 class BondStore {
+  // (laws/concepts.hpp: a state says whether it keeps a direction, and
+  // names its hot and cold parts only if it is exactly those)
+  static_assert(LawStateDirection<State>,
+                "a non-empty bond-law State declares `static constexpr bool has_direction`, "
+                "and provides reverse_direction() exactly when it is true");
+  static_assert(LawStateLayout<State>, "a State that names Hot or Cold must be SplitLawState");
+
 public:
   using Scalar = S;
   using LawState = State;
@@ -202,7 +209,7 @@ public:
         std::swap(a, c);
         branch_i[b] = S(1) - branch_i[b];
         shear_displacement[b] = -shear_displacement[b];
-        if constexpr (requires(State& st) { st.reverse_direction(); })
+        if constexpr (DirectionalState<State>)
           with_state(state, b, [](State& st) { st.reverse_direction(); });
       }
       i[b] = a;

@@ -17,6 +17,7 @@
 // column's); a law's scalar respond() works on a joined copy that
 // with_state() writes back, so the law itself sees one struct.
 #include <bdem/core/error.hpp>
+#include <bdem/laws/concepts.hpp>  // SplitLawState
 
 #include <concepts>
 #include <cstddef>
@@ -24,17 +25,6 @@
 #include <vector>
 
 namespace bdem {
-
-template <class State>
-concept SplitLawState =
-    requires {
-      typename State::Hot;
-      typename State::Cold;
-    } && std::derived_from<State, typename State::Hot> &&
-    std::derived_from<State, typename State::Cold> &&
-    std::is_trivially_copyable_v<State> &&
-    // nothing but the two parts (a third member would not be stored)
-    sizeof(State) == sizeof(typename State::Hot) + sizeof(typename State::Cold);
 
 template <SplitLawState State>
 class SplitStateColumn {

@@ -14,12 +14,19 @@
 //  * BondStress::normal is sigma_n, positive in tension; BondStress::shear
 //    is the shear stress vector tau, parallel to the strain it resists.
 //    The force on particle j is -A (sigma_n n + tau), on i the opposite.
+//
+// Besides the kernel a law may provide four hooks, each named by a concept
+// below so that a law that half-provides one fails to compile instead of
+// going silently wrong: a state with a direction (DirectionalState), a
+// state split into hot and cold parts (SplitLawState), bending and
+// twisting moments (MomentBondLaw) and a vector path (BondLawLanesFor).
 #include <bdem/core/vector.hpp>
 
 #include <concepts>
 #include <cstdint>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 namespace bdem {
 
@@ -52,6 +59,101 @@ struct BondStress {
                                             // (kept in the store), else it is removed
 };
 
+// --- Hook 1: a state with a direction --------------------------------------
+// What a state measures from i to j (a net slip, a rotation of j relative
+// to i) turns round when the bond's ends trade places (BondStore::renumber
+// after a particle reordering). A non-empty State says whether it keeps a
+// direction, `static constexpr bool has_direction`, and one that does
+// provides `reverse_direction()`; one without has no such hook. Why a
+// declaration: the hook's absence cannot be seen from outside (a direction
+// may sit in any member), and a state without it went wrong after the
+// first reordering, silently.
+template <class State>
+concept DeclaresDirection = requires {
+  { State::has_direction } -> std::same_as<const bool&>;
+};
+
+namespace detail {
+template <class State>
+constexpr bool declared_direction() {
+  if constexpr (DeclaresDirection<State>) return State::has_direction;
+  else return false;
+}
+}  // namespace detail
+
+template <class State>
+concept DirectionalState = DeclaresDirection<State> && State::has_direction &&
+                           requires(State& s) {
+                             { s.reverse_direction() } -> std::same_as<void>;
+                           };
+
+// Declared where needed, and the hook there exactly when declared.
+template <class State>
+concept LawStateDirection =
+    (std::is_empty_v<State> || DeclaresDirection<State>) &&
+    detail::declared_direction<State>() == requires(State& s) { s.reverse_direction(); };
+
+// --- Hook 2: a state in a hot and a cold part ----------------------------------
+// A State built from two bases, `Hot` (what the law's vector path reads
+// every step) and `Cold` (the rest), is stored in two arrays
+// (core/law_state_column.hpp). A state that names either part must be
+// exactly the two: a third member would not be stored.
+template <class State>
+concept SplitLawState =
+    requires {
+      typename State::Hot;
+      typename State::Cold;
+    } && std::derived_from<State, typename State::Hot> &&
+    std::derived_from<State, typename State::Cold> &&
+    std::is_trivially_copyable_v<State> &&
+    sizeof(State) == sizeof(typename State::Hot) + sizeof(typename State::Cold);
+
+template <class State>
+concept LawStateLayout =
+    !(requires { typename State::Hot; } || requires { typename State::Cold; }) ||
+    SplitLawState<State>;
+
+// --- Hook 3: bending and twisting moments ------------------------------------------
+// The rotation of j relative to i over one step, as strains of the bond's
+// outer fibre (radius R of its circular section, MODEL.md 2.2):
+//   bending = (R / L0) ((w_j - w_i) dt)_perp,   twist = (R / L0) (w_j - w_i) . n dt,
+// and what the law needs to carry a bending history with the pair: the
+// current normal and the pair's turn about it, (w_i + w_j) . n dt / 2 (as
+// the engine carries the shear displacement, core/pair_kinematics.hpp).
+template <class S>
+struct BondRotation {
+  Vec3<S> normal = Vec3<S>::Zero();
+  S turn = S(0);
+  Vec3<S> bending = Vec3<S>::Zero();
+  S twist = S(0);
+};
+
+// A law with moments returns, with the stresses of its forces, the outer
+// fibre stresses of its moments: bending (parallel to the bending strain
+// it resists) and twist. The engine turns them into the moments on j,
+//   M_j = -(I / R) bending - (J / R) twist n,   I = pi R^4 / 4, J = 2 I,
+// and on i the opposite. Stresses, not moments, so that the law needs no
+// geometry and a strength criterion reads them as they are (the largest
+// normal stress of the section is sigma_n + |bending|).
+template <class S>
+struct BondStressWithMoments : BondStress<S> {
+  Vec3<S> bending = Vec3<S>::Zero();
+  S twist = S(0);
+};
+
+// A law that has a respond taking a rotation must return the moments: one
+// whose four-argument respond returned anything else would lose them.
+template <class L>
+concept RespondsToRotation =
+    requires(const typename L::Params& p, typename L::State& s, BondStrain<typename L::Scalar>& e,
+             const BondRotation<typename L::Scalar>& r) { L::respond(p, s, e, r); };
+template <class L>
+concept MomentKernel =
+    requires(const typename L::Params& p, typename L::State& s, BondStrain<typename L::Scalar>& e,
+             const BondRotation<typename L::Scalar>& r) {
+      { L::respond(p, s, e, r) } -> std::same_as<BondStressWithMoments<typename L::Scalar>>;
+    };
+
 template <class L>
 concept BondLaw =
     requires { typename L::Scalar; typename L::Params; typename L::State; } &&
@@ -59,6 +161,8 @@ concept BondLaw =
     std::default_initializable<typename L::Params> &&
     std::default_initializable<typename L::State> &&
     std::is_trivially_copyable_v<typename L::State> &&
+    LawStateDirection<typename L::State> && LawStateLayout<typename L::State> &&
+    (!RespondsToRotation<L> || MomentKernel<L>) &&
     requires(const typename L::Params& p, typename L::State& s, const typename L::State& cs,
              BondStrain<typename L::Scalar>& e, const BondStrain<typename L::Scalar>& ce,
              std::string_view context) {
@@ -73,6 +177,29 @@ concept BondLaw =
       // Throws bdem::Error naming `context` and the parameter out of range.
       p.validate(context);
     };
+
+// A law with moments: the engine calls its four-argument respond (its
+// three-argument one stays for drivers without rotations: none over the
+// step) and adds the moments to the torques.
+template <class L>
+concept MomentBondLaw = BondLaw<L> && MomentKernel<L>;
+
+// --- Hook 4: a vector path ---------------------------------------------------------
+// A specialisation of BondLawLanes<L> (core/bond_batch.hpp) evaluates the
+// law's common case in vector lanes; the primary template says
+// `vector_path = false`. What the bond pass needs of it:
+template <class Lanes, class L>
+concept BondLawLanesFor =
+    requires(const std::vector<typename L::Params>& params, unsigned width,
+             const typename Lanes::Table& table) {
+      typename Lanes::Table;
+      typename Lanes::Kernel;
+      { Lanes::vector_path } -> std::same_as<const bool&>;
+      { Lanes::table(params) } -> std::same_as<typename Lanes::Table>;
+      { Lanes::kernel(width, table) } -> std::same_as<typename Lanes::Kernel>;
+    } && std::is_pointer_v<typename Lanes::Kernel> &&
+    // (the lanes write no moments)
+    !(Lanes::vector_path && MomentKernel<L>);
 
 // Geometry and kinematics of one overlapping, non-bonded pair.
 template <class S>

@@ -83,6 +83,7 @@ public:
   };
 
   struct State {
+    static constexpr bool has_direction = false;  // (epsT lives in the bond store)
     S kappaD = S(0);  // largest equivalent strain
     S omega = S(0);   // damage, non-decreasing
     S epsNPl = S(0);  // plastic normal strain (compressive softening only)

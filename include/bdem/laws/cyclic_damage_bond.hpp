@@ -154,6 +154,7 @@ public:
     S plastic_work = S(0), slip_work = S(0);
   };
   struct State : Hot, Cold {
+    static constexpr bool has_direction = true;  // gamma_p, measured from i to j
 
     // The bond's ends were swapped (BondStore::renumber): the net slip,
     // measured like the shear displacement from i to j, turns round.

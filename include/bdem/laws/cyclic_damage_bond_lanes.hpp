@@ -26,6 +26,7 @@ namespace bdem {
 
 template <>
 struct BondLawLanes<CyclicDamageBond<double>> {
+  static constexpr bool vector_path = true;
   using Law = CyclicDamageBond<double>;
   using Hot = Law::State::Hot;  // the part of the state the lanes read (law_state_column.hpp)
   static constexpr std::size_t max_pairs = 8;  // one 8-lane register per constant

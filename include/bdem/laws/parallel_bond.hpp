@@ -53,6 +53,7 @@ public:
   // Elastic-brittle: no history but the breakage flag (the shear strain
   // lives in the bond store).
   struct State {
+    static constexpr bool has_direction = false;
     bool broken = false;
   };
 
