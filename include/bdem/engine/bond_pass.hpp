@@ -17,6 +17,7 @@
 #include <bdem/laws/concepts.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -60,6 +61,8 @@ public:
   using S = typename BondLaw::Scalar;
   using Params = typename BondLaw::Params;
   using Bonds = BondStore<S, typename BondLaw::State>;
+  // (laws/concepts.hpp: a law's moments are added to the torques below)
+  static constexpr bool moments = MomentBondLaw<BondLaw>;
 
   BondPass() = default;
   // The pair parameters (PhaseTable::bond_columns) and the lanes of the
@@ -210,14 +213,27 @@ public:
       advance_shear_displacement(u, f, wi, wj, dt);
       const S l0 = length0[b];
       BondStrain<S> e{(f.distance - l0) / l0, u / l0};
-      const BondStress<S> s = with_state(
-          B.state, b, [&](auto& state) { return BondLaw::respond(params_of[pair[b]], state, e); });
       const S area = area_of[b];
-      const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
-      finish(b, e.shear * l0, force_j.dot(f.relative_velocity), s.normal * area, s.damage, e.normal,
-             s.failure, force_j, f.arm_j.cross(force_j), f.arm_i.cross(force_j), [&] {
-               return PendingBreak<S>{b, s.failure, xi + f.arm_i, e.normal, e.shear.norm(), s.crack_face};
-             });
+      if constexpr (moments) {
+        const BondStressWithMoments<S> s = with_state(B.state, b, [&](auto& state) {
+          return BondLaw::respond(params_of[pair[b]], state, e, rotation(f.normal, wi, wj, dt, area, l0));
+        });
+        const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
+        const Vec3<S> moment_j = moment_on_j(s, f.normal, area);
+        finish(b, e.shear * l0, force_j.dot(f.relative_velocity) + moment_j.dot(wj - wi),
+               s.normal * area, s.damage, e.normal, s.failure, force_j,
+               f.arm_j.cross(force_j) + moment_j, f.arm_i.cross(force_j) + moment_j, [&] {
+                 return PendingBreak<S>{b, s.failure, xi + f.arm_i, e.normal, e.shear.norm(), s.crack_face};
+               });
+      } else {
+        const BondStress<S> s = with_state(
+            B.state, b, [&](auto& state) { return BondLaw::respond(params_of[pair[b]], state, e); });
+        const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
+        finish(b, e.shear * l0, force_j.dot(f.relative_velocity), s.normal * area, s.damage, e.normal,
+               s.failure, force_j, f.arm_j.cross(force_j), f.arm_i.cross(force_j), [&] {
+                 return PendingBreak<S>{b, s.failure, xi + f.arm_i, e.normal, e.shear.norm(), s.crack_face};
+               });
+      }
     };
     std::size_t k = b0;
     if constexpr (std::is_same_v<S, double>) {
@@ -245,6 +261,13 @@ public:
         BondBatch t;
         BondFailure failure[BondBatch::size];
         bool crack_face[BondBatch::size];
+        // (a law with moments: each slot's moment on j and its power)
+        struct NoMoments {};
+        struct Moments {
+          Vec3<S> on_j[BondBatch::size];
+          S power[BondBatch::size];
+        };
+        std::conditional_t<moments, Moments, NoMoments> moment;
         const bool prefetch_partners = P.size() >= partner_prefetch_min_particles;
         auto column = [&](const double (&a)[3][BondBatch::size], std::size_t q) {
           return Vec3<S>(a[0][q], a[1][q], a[2][q]);
@@ -265,8 +288,18 @@ public:
             if (!(by_law & (1u << q))) continue;
             const std::size_t c = bond_at(k + q);
             BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
-            const BondStress<S> st = with_state(B.state, c, [&](auto& state) {
-              return BondLaw::respond(params_of[pair[c]], state, e);
+            const auto st = with_state(B.state, c, [&](auto& state) {
+              if constexpr (moments) {
+                const Vec3<S> &wi = row(w, to.halo_w, bi[c]), &wj = row(w, to.halo_w, bj[c]);
+                const Vec3<S> n = column(t.normal, q);
+                const S area = area_of[c];
+                const BondStressWithMoments<S> s = BondLaw::respond(
+                    params_of[pair[c]], state, e, rotation(n, wi, wj, dt, area, t.length0[q]));
+                moment.on_j[q] = moment_on_j(s, n, area);
+                moment.power[q] = moment.on_j[q].dot(wj - wi);
+                return s;
+              } else
+                return BondLaw::respond(params_of[pair[c]], state, e);
             });
             t.stress_normal[q] = st.normal;
             t.damage[q] = st.damage;
@@ -284,9 +317,15 @@ public:
           kernels_.forces(t, n);
           for (std::size_t q = 0; q < n; ++q) {
             const std::size_t c = bond_at(k + q);
-            finish(c, column(t.shear_displacement, q), t.power[q], t.normal_force[q], t.damage[q],
-                   t.strain_normal[q], failure[q], column(t.force, q), column(t.torque_j, q),
-                   column(t.torque_i, q), [&] {
+            Vec3<S> torque_j = column(t.torque_j, q), torque_i = column(t.torque_i, q);
+            S power = t.power[q];
+            if constexpr (moments) {
+              torque_j += moment.on_j[q];
+              torque_i += moment.on_j[q];
+              power += moment.power[q];
+            }
+            finish(c, column(t.shear_displacement, q), power, t.normal_force[q], t.damage[q],
+                   t.strain_normal[q], failure[q], column(t.force, q), torque_j, torque_i, [&] {
                      return PendingBreak<S>{c, failure[q], row(x, to.halo_x, bi[c]) + column(t.arm_i, q), t.strain_normal[q],
                                      column(t.strain_shear, q).norm(), crack_face[q]};
                    });
@@ -302,6 +341,32 @@ public:
   }
 
 private:
+  static_assert(BondLawLanesFor<BondLawLanes<BondLaw>, BondLaw>,
+                "BondLawLanes<Law>: Table, Kernel, vector_path, table() and kernel() as in "
+                "core/bond_batch.hpp; a law with moments has no vector path");
+
+  // A law with moments (laws/concepts.hpp, BondRotation): the rotation of j
+  // relative to i over the step as outer-fibre strains, R / L0 times its
+  // parts perpendicular to n and along it; R = sqrt(A / pi).
+  static BondRotation<S> rotation(const Vec3<S>& n, const Vec3<S>& wi, const Vec3<S>& wj, S dt,
+                                  S area, S l0) {
+    const S scale = std::sqrt(area / pi<S>) / l0;
+    const Vec3<S> turned = (wj - wi) * dt;
+    const S along = turned.dot(n);
+    BondRotation<S> r;
+    r.normal = n;
+    r.turn = S(0.5) * (wi + wj).dot(n) * dt;
+    r.bending = scale * (turned - along * n);
+    r.twist = scale * along;
+    return r;
+  }
+  // The moment on j from the outer-fibre stresses: -(I / R) bending -
+  // (J / R) twist n, with I / R = A R / 4 and J / R = A R / 2.
+  static Vec3<S> moment_on_j(const BondStressWithMoments<S>& s, const Vec3<S>& n, S area) {
+    const S bending_modulus = S(0.25) * area * std::sqrt(area / pi<S>);
+    return -bending_modulus * (s.bending + S(2) * s.twist * n);
+  }
+
   // From this many particles on, the bond pass prefetches its j particles
   // (prefetch_bond_partners). Below, their rows (120 bytes each in the five
   // columns the pass reads) stay in the cache, and the ten hints per bond
