@@ -363,8 +363,8 @@ private:
   // The moment on j from the outer-fibre stresses: -(I / R) bending -
   // (J / R) twist n, with I / R = A R / 4 and J / R = A R / 2.
   static Vec3<S> moment_on_j(const BondStressWithMoments<S>& s, const Vec3<S>& n, S area) {
-    const S bending_modulus = S(0.25) * area * std::sqrt(area / pi<S>);
-    return -bending_modulus * (s.bending + S(2) * s.twist * n);
+    const S section_modulus = S(0.25) * area * std::sqrt(area / pi<S>);  // I / R
+    return -section_modulus * (s.bending + S(2) * s.twist * n);
   }
 
   // From this many particles on, the bond pass prefetches its j particles
