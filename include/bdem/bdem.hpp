@@ -12,6 +12,7 @@
 #include <bdem/integrate/concepts.hpp>
 #include <bdem/integrate/leapfrog.hpp>
 #include <bdem/integrate/time_step.hpp>
+#include <bdem/laws/beam_bond.hpp>
 #include <bdem/laws/concepts.hpp>
 #include <bdem/laws/cpm_bond.hpp>
 #include <bdem/laws/cyclic_damage_bond.hpp>
