@@ -290,8 +290,9 @@ void pair_breakage() {
   CHECK(sim.bonds().broken.size() == 1 && sim.bonds().broken[0].mode == BondFailure::shear);
 }
 
-// A jittered lattice cluster, spun and shaken, on every executor and vector
-// width: the same bits (the moments go through each delivery of the pass).
+// A jittered lattice cluster, spun and shaken (a few per cent of its bonds
+// break), on every executor and vector width: the same bits (the moments
+// go through each delivery of the pass).
 void set_threads(int t) {
 #ifdef _OPENMP
   omp_set_num_threads(t);
@@ -317,7 +318,7 @@ ParticleStore<double> run_cluster(int threads, ForceScheme scheme, unsigned widt
   SimulationSettings<double> ss;
   ss.force_scheme = scheme;
   ss.vector_width = width;
-  Simulation<BeamModel> sim(p, beam_table(1e9, 2e5), ss);
+  Simulation<BeamModel> sim(p, beam_table(1e9, 2e4), ss);
   sim.create_bonds({0.5, 1.0});
   sim.set_time_step(0.2 * sim.critical_time_step());
   sim.run(300);

@@ -213,8 +213,8 @@ public:
       advance_shear_displacement(u, f, wi, wj, dt);
       const S l0 = length0[b];
       BondStrain<S> e{(f.distance - l0) / l0, u / l0};
-      const S area = area_of[b];
       if constexpr (moments) {
+        const S area = area_of[b];
         const BondStressWithMoments<S> s = with_state(B.state, b, [&](auto& state) {
           return BondLaw::respond(params_of[pair[b]], state, e, rotation(f.normal, wi, wj, dt, area, l0));
         });
@@ -228,6 +228,7 @@ public:
       } else {
         const BondStress<S> s = with_state(
             B.state, b, [&](auto& state) { return BondLaw::respond(params_of[pair[b]], state, e); });
+        const S area = area_of[b];
         const Vec3<S> force_j = -area * (s.normal * f.normal + s.shear);
         finish(b, e.shear * l0, force_j.dot(f.relative_velocity), s.normal * area, s.damage, e.normal,
                s.failure, force_j, f.arm_j.cross(force_j), f.arm_i.cross(force_j), [&] {
@@ -288,18 +289,29 @@ public:
             if (!(by_law & (1u << q))) continue;
             const std::size_t c = bond_at(k + q);
             BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
-            const auto st = with_state(B.state, c, [&](auto& state) {
-              if constexpr (moments) {
-                const Vec3<S> &wi = row(w, to.halo_w, bi[c]), &wj = row(w, to.halo_w, bj[c]);
-                const Vec3<S> n = column(t.normal, q);
-                const S area = area_of[c];
-                const BondStressWithMoments<S> s = BondLaw::respond(
-                    params_of[pair[c]], state, e, rotation(n, wi, wj, dt, area, t.length0[q]));
-                moment.on_j[q] = moment_on_j(s, n, area);
-                moment.power[q] = moment.on_j[q].dot(wj - wi);
-                return s;
-              } else
-                return BondLaw::respond(params_of[pair[c]], state, e);
+            if constexpr (moments) {
+              // (the same as below, and the slot's moment and its power)
+              const Vec3<S> &wi = row(w, to.halo_w, bi[c]), &wj = row(w, to.halo_w, bj[c]);
+              const Vec3<S> normal = column(t.normal, q);
+              const S area = area_of[c];
+              const BondStressWithMoments<S> st = with_state(B.state, c, [&](auto& state) {
+                return BondLaw::respond(params_of[pair[c]], state, e,
+                                        rotation(normal, wi, wj, dt, area, t.length0[q]));
+              });
+              moment.on_j[q] = moment_on_j(st, normal, area);
+              moment.power[q] = moment.on_j[q].dot(wj - wi);
+              t.stress_normal[q] = st.normal;
+              t.damage[q] = st.damage;
+              failure[q] = st.failure;
+              crack_face[q] = st.crack_face;
+              for (int d = 0; d < 3; ++d) {
+                t.strain_shear[d][q] = e.shear[d];
+                t.stress_shear[d][q] = st.shear[d];
+              }
+              continue;
+            }
+            const BondStress<S> st = with_state(B.state, c, [&](auto& state) {
+              return BondLaw::respond(params_of[pair[c]], state, e);
             });
             t.stress_normal[q] = st.normal;
             t.damage[q] = st.damage;
@@ -317,15 +329,19 @@ public:
           kernels_.forces(t, n);
           for (std::size_t q = 0; q < n; ++q) {
             const std::size_t c = bond_at(k + q);
-            Vec3<S> torque_j = column(t.torque_j, q), torque_i = column(t.torque_i, q);
-            S power = t.power[q];
             if constexpr (moments) {
-              torque_j += moment.on_j[q];
-              torque_i += moment.on_j[q];
-              power += moment.power[q];
+              finish(c, column(t.shear_displacement, q), t.power[q] + moment.power[q], t.normal_force[q],
+                     t.damage[q], t.strain_normal[q], failure[q], column(t.force, q),
+                     Vec3<S>(column(t.torque_j, q) + moment.on_j[q]),
+                     Vec3<S>(column(t.torque_i, q) + moment.on_j[q]), [&] {
+                       return PendingBreak<S>{c, failure[q], row(x, to.halo_x, bi[c]) + column(t.arm_i, q),
+                                              t.strain_normal[q], column(t.strain_shear, q).norm(), crack_face[q]};
+                     });
+              continue;
             }
-            finish(c, column(t.shear_displacement, q), power, t.normal_force[q], t.damage[q],
-                   t.strain_normal[q], failure[q], column(t.force, q), torque_j, torque_i, [&] {
+            finish(c, column(t.shear_displacement, q), t.power[q], t.normal_force[q], t.damage[q],
+                   t.strain_normal[q], failure[q], column(t.force, q), column(t.torque_j, q),
+                   column(t.torque_i, q), [&] {
                      return PendingBreak<S>{c, failure[q], row(x, to.halo_x, bi[c]) + column(t.arm_i, q), t.strain_normal[q],
                                      column(t.strain_shear, q).norm(), crack_face[q]};
                    });
