@@ -290,7 +290,9 @@ public:
             const std::size_t c = bond_at(k + q);
             BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
             if constexpr (moments) {
-              // (the same as below, and the slot's moment and its power)
+              // The statements below, and the slot's moment and its power.
+              // (Apart: one lambda with both paths changed the code GCC
+              // made for the laws without moments.)
               const Vec3<S> &wi = row(w, to.halo_w, bi[c]), &wj = row(w, to.halo_w, bj[c]);
               const Vec3<S> normal = column(t.normal, q);
               const S area = area_of[c];
