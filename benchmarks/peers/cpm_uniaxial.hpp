@@ -76,6 +76,12 @@ struct UniaxialSettings {
   std::uint64_t output_every = 20;  // [steps]
   double stop_ratio = 0.5;          // stop once past the peak with stress < stop_ratio * peak
   double max_strain = 5e-3;         // stop at this strain
+  // Cycles (empty: monotonic): load to each of these strains (increasing),
+  // then unload until the stress falls to unload_stress, reload to the
+  // next; after the last, load to max_strain. The stop criteria apply
+  // only after the last cycle.
+  std::vector<double> unload_strains;
+  double unload_stress = 0.5e6;     // [Pa]
   std::uint64_t max_steps = 0;      // stop after this many steps (0: no limit)
   // Sort the particles along a Hilbert curve before loading (engine feature,
   // for locality; the end sets and reference particles stay the same
@@ -94,6 +100,10 @@ struct UniaxialSettings {
     require(output_every >= 1, "output_every", output_every, "must be >= 1");
     require(stop_ratio > 0 && stop_ratio < 1, "stop_ratio", stop_ratio, "must lie in (0, 1)");
     require_positive(max_strain, "max_strain");
+    for (std::size_t k = 0; k < unload_strains.size(); ++k)
+      require(unload_strains[k] > (k ? unload_strains[k - 1] : 0.0) && unload_strains[k] < max_strain,
+              "unload_strains", unload_strains[k], "must increase from 0 and stay below max_strain");
+    require_non_negative(unload_stress, "unload_stress");
   }
 };
 
@@ -154,7 +164,7 @@ public:
   // that the end sets list the same particles in the same order as YADE's.
   StrainerBoundary(Sim& sim, const UniaxialSettings& s, double area,
                    const std::vector<Index>* original = nullptr)
-      : sim_(sim), area_(area) {
+      : sim_(sim), area_(area), unload_strains_(s.unload_strains), unload_stress_(s.unload_stress) {
     const auto& p = sim.particles();
     double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
     for (std::size_t k = 0; k < p.size(); ++k) {
@@ -191,7 +201,8 @@ public:
   StrainerBoundary& operator=(const StrainerBoundary&) = delete;
 
   // After each step (YADE: the strainer after NewtonIntegrator): the end
-  // particles' axial speed; after the first, the interior profile too.
+  // particles' axial speed (reversed between an unload strain and the
+  // unload stress); after the first, the interior profile too.
   void after_step(Sim& sim) {
     auto& p = sim.particles();
     if (!started_) {
@@ -203,9 +214,19 @@ public:
         p.velocity[k].z() = speed_ / 2 - t * speed_;  // +v/2 at the bottom, -v/2 at the top
       }
     }
-    for (Index k : bottom_) p.velocity[k].z() = speed_ / 2;
-    for (Index k : top_) p.velocity[k].z() = -speed_ / 2;
+    if (direction_ > 0 && cycle_ < unload_strains_.size() && strain_ >= unload_strains_[cycle_]) {
+      direction_ = -1;
+    } else if (direction_ < 0 && stress() <= unload_stress_) {
+      direction_ = +1;
+      ++cycle_;
+    }
+    for (Index k : bottom_) p.velocity[k].z() = direction_ * speed_ / 2;
+    for (Index k : top_) p.velocity[k].z() = -direction_ * speed_ / 2;
   }
+
+  // +1 loading, -1 unloading; whether every cycle is done.
+  int direction() const { return direction_; }
+  bool cycles_done() const { return cycle_ >= unload_strains_.size(); }
 
   double length0() const { return length0_; }
   double speed() const { return speed_; }
@@ -246,6 +267,10 @@ private:
   double z_bottom0_ = 0, z_top0_ = 0, length0_ = 0, speed_ = 0;
   double strain_ = 0, stress_top_ = 0, stress_bottom_ = 0;
   bool started_ = false;
+  std::vector<double> unload_strains_;
+  double unload_stress_ = 0;
+  std::size_t cycle_ = 0;
+  int direction_ = +1;
 };
 
 using UniaxialStrainerBoundary = StrainerBoundary<CpmSimulation>;
@@ -374,6 +399,7 @@ UniaxialResult run_uniaxial(UniaxialRunOf<Sim>& r, const UniaxialSettings& s,
       out.peak = row.stress;
       out.strain_at_peak = row.strain;
     }
+    if (!st.cycles_done()) continue;
     if (row.strain > out.strain_at_peak && row.stress < s.stop_ratio * out.peak) {
       out.stopped_after_peak = true;
       break;

@@ -43,12 +43,20 @@ if(BDEM_BUILD_TESTS)
                    $<TARGET_FILE:lammps_concrete> --config ${PROJECT_SOURCE_DIR}/examples/configs/monotonic_default.json
                    --diameter 0.02 --height 0.04 --out ${work} --bdem ${work}/bdem --max-strain 2.6e-3
                    --output-every 50)
+  # The cyclic protocol of the shipped cyclic file, cut at 3e-3: two
+  # unloadings (one before the peak) and the reloads, both codes.
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/concrete_cyclic_np2)
+  add_test(NAME lammps_concrete_cyclic_np2
+           COMMAND ${check} ${work} 2 ${work}/bdem/curve.csv --
+                   $<TARGET_FILE:lammps_concrete> --config ${PROJECT_SOURCE_DIR}/examples/configs/cyclic_default.json
+                   --diameter 0.02 --height 0.04 --out ${work} --bdem ${work}/bdem --max-strain 3e-3)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/restart)
   add_test(NAME lammps_restart_np2_np3
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_restart.py $<TARGET_FILE:lmp_bdem>
                    ${work} -- $<TARGET_FILE:lammps_cpm_deck>
                    --packing ${PROJECT_SOURCE_DIR}/tests/data/cpm_reference/packing.txt --out ${work}
                    --strain-rate 2.5 --max-strain 1.2e-3)
-  set_tests_properties(lammps_cpm_curve_np2 lammps_concrete_curve_np2 lammps_restart_np2_np3
+  set_tests_properties(lammps_cpm_curve_np2 lammps_concrete_curve_np2 lammps_concrete_cyclic_np2
+                       lammps_restart_np2_np3
                        PROPERTIES LABELS lammps TIMEOUT 600)
 endif()

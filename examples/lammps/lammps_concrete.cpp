@@ -7,6 +7,9 @@
 //                   [--output-every N] [--threads N] [--diameter D --height H]
 //
 // --diameter/--height: the config's packing preset generated at this size.
+// A cyclic protocol in the parameter file (load to each strain, unload to
+// sigma_min) is followed by both codes; --max-strain cuts it there
+// (default: monotonic files 4e-3, cyclic files their last strain).
 //
 // 1. The parameter file's sample and model; contacts between unbonded
 //    particles are switched off in both codes (LAMMPS runs pair_style zero;
@@ -33,6 +36,25 @@
 namespace fs = std::filesystem;
 using namespace bdem;
 
+// The parameter file's protocol as the strainer's: its unloading points
+// and sigma_min, and its last strain unless --max-strain was given (which
+// drops the cycles beyond it).
+void strainer_protocol(const Protocol& protocol, bool max_given, peers::UniaxialSettings& s) {
+  const auto& g = protocol.segments;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    if (g[k].kind == SegmentKind::unload_to_stress) continue;
+    if (g[k].kind != SegmentKind::load_to_strain)
+      throw Error(std::string("the LAMMPS deck strains in load and unload segments only; the protocol has ") +
+                  to_string(g[k].kind));
+    if (k + 1 == g.size()) {
+      if (!max_given && !s.unload_strains.empty()) s.max_strain = g[k].target;
+    } else if (!max_given || g[k].target < s.max_strain) {
+      s.unload_strains.push_back(g[k].target);
+      s.unload_stress = g[k + 1].target;
+    }
+  }
+}
+
 int main(int argc, char** argv) try {
   // 1. Options, parameter file, sample, model.
   std::string config, out, bdem_out;
@@ -40,13 +62,17 @@ int main(int argc, char** argv) try {
   s.output_every = 100;
   s.max_strain = 4e-3;
   int threads = 1;
+  bool max_given = false;
   double diameter = 0, height = 0;  // > 0: a generated cylinder of this size instead
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string a = argv[k], v = argv[k + 1];
     if (a == "--config") config = v;
     else if (a == "--out") out = v;
     else if (a == "--bdem") bdem_out = v;
-    else if (a == "--max-strain") s.max_strain = std::stod(v);
+    else if (a == "--max-strain") {
+      s.max_strain = std::stod(v);
+      max_given = true;
+    }
     else if (a == "--output-every") s.output_every = std::stoull(v);
     else if (a == "--threads") threads = std::stoi(v);
     else if (a == "--diameter") diameter = std::stod(v);
@@ -69,6 +95,7 @@ int main(int argc, char** argv) try {
   s.strain_rate = cfg.run.strain_rate;
   s.damping = cfg.run.damping;
   s.stop_ratio = 0.01;        // run to max_strain
+  strainer_protocol(cfg.protocol, max_given, s);
 
   // 2. bdem's engine with the strainer.
   SimulationSettings<double> ss;

@@ -9,7 +9,11 @@
 //   * nve/sphere with bdem's local damping after the setforce fixes;
 //   * curve.csv every output_every steps: strain of the reference
 //     particles, stress = (top - bottom) / 2A, the bond counts (rows
-//     computed, damaged, broken so far).
+//     computed, damaged, broken so far);
+//   * cycles (UniaxialSettings::unload_strains): one run per segment,
+//     ended by `fix halt` checked every step as bdem's strainer checks
+//     it (strain reached, then stress down to unload_stress), the end
+//     speeds reversed between runs.
 #include "cpm_uniaxial.hpp"
 #include "law_fields.hpp"
 
@@ -77,8 +81,30 @@ void write_uniaxial_deck(const std::filesystem::path& file, const peers::Uniaxia
     << "fix curve all print " << s.output_every
     << " \"${step},${time},${strain},${stress},${stress_top},${stress_bottom},${bonds},${damaged},${broken}\""
     << " file curve.csv screen no title \"" << uniaxial_curve_header << "\"\n"
-    << "thermo " << 50 * s.output_every << "\nthermo_style custom step v_strain v_stress v_bonds v_damaged\n"
-    << "run " << steps << "\n";
+    << "thermo " << 50 * s.output_every << "\nthermo_style custom step v_strain v_stress v_bonds v_damaged\n";
+  if (s.unload_strains.empty()) {
+    d << "run " << steps << "\n";
+  } else {
+    // Each segment ends at its halt; the bound only guards a segment that
+    // never ends (an unloading whose stress stays above unload_stress).
+    auto ends = [&](double speed) {
+      d << "velocity bottom set NULL NULL " << speed / 2 << " units box\n"
+        << "velocity top set NULL NULL " << -speed / 2 << " units box\n";
+    };
+    auto segment = [&](const std::string& condition) {
+      d << "fix segment all halt 1 " << condition << " error continue message no\n"
+        << "run " << 4 * steps << "\nunfix segment\n";
+    };
+    for (double e : s.unload_strains) {
+      d << "# load to " << e << ", unload to " << s.unload_stress << " Pa\n";
+      segment("v_strain >= " + lammps::number_word(e));
+      ends(-v);
+      segment("v_stress <= " + lammps::number_word(s.unload_stress));
+      ends(v);
+    }
+    d << "# load to " << s.max_strain << "\n";
+    segment("v_strain >= " + lammps::number_word(s.max_strain));
+  }
   std::ofstream(file) << d.str();
 }
 
