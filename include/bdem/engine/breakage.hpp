@@ -33,6 +33,9 @@ public:
   // appends its threads' lists in thread order: the same order).
   std::vector<PendingBreak<S>>& list() { return breaks_; }
   bool empty() const { return breaks_.empty(); }
+  // The engine's bond-row count after the last removal (ForcePassParts):
+  // what an executor rebuilds for those rows is breakage work (PhaseTimes).
+  std::uint64_t rows_removed = 0;
   void clear() { breaks_.clear(); }
 
   // Records the broken bonds at (step, time) in the store's crack record

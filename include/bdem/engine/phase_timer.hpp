@@ -10,9 +10,12 @@ namespace bdem {
 
 // Wall time per phase of the step, when enabled (enable_phase_timing).
 struct PhaseTimes {
-  enum Phase : std::size_t { neighbours, bonds, contacts, boundaries, integrate, observers, count };
+  // breakage: a step's breakages recorded, the removed rows compacted and
+  // what the executors derive from the rows rebuilt (incidence, routes,
+  // the active contacts), taken out of the phases it runs in.
+  enum Phase : std::size_t { neighbours, bonds, contacts, boundaries, integrate, observers, breakage, count };
   std::array<const char*, count> names{"neighbours", "bonds", "contacts+gather", "boundaries",
-                                       "integrate", "observers"};
+                                       "integrate", "observers", "breakage"};
   std::array<double, count> seconds{};
   std::uint64_t steps = 0, rebuilds = 0, exact_skin_checks = 0;
   double total() const {

@@ -130,7 +130,7 @@ struct ForcePassParts {
   // The rows of the removed bonds go (after record_breakage).
   void compact_breakage() {
     time_step.bonds_broke();
-    if (breakage.compact(bonds)) ++bond_rows;
+    if (breakage.compact(bonds)) breakage.rows_removed = ++bond_rows;
   }
 };
 

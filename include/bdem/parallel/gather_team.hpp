@@ -26,13 +26,18 @@ public:
   using Step = typename Base::Step;
 
   Step start(ForcePassParts<Model>& f) {
+    double rebuilt_s = 0;  // (timed: the incidence of rows a breakage removed)
     if (!incidence_built_ || incidence_rows_ != f.bond_rows) {
+      const auto t0 = std::chrono::steady_clock::now();
       build_incidence(f.particles.size(), f.bonds.i, f.bonds.j, nullptr, bond_offsets_, bond_entries_,
                       this->fill_);
+      if (f.times && incidence_built_ && f.breakage.rows_removed == f.bond_rows)
+        rebuilt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       incidence_rows_ = f.bond_rows;
       incidence_built_ = true;
     }
     Step s = this->begin(f);
+    s.breakage_start_s = rebuilt_s;
     bond_rows_.resize(s.nb);
     if (s.threads > 1) {
       this->compute_shares(s);

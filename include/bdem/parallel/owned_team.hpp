@@ -44,7 +44,11 @@ public:
     this->share_blocks();
     if (busy_.size() < T) busy_.resize(T);
     if (halo_ready_.size() < T) halo_ready_.resize(T);
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool after_removal = f.times && routed_rows_ != f.bond_rows && f.breakage.rows_removed == f.bond_rows;
     routes_.route(this->share_, f.particles, f.bonds, f.bond_rows, f.step);
+    routed_rows_ = f.bond_rows;
+    if (after_removal) s.breakage_start_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     s.stamp = ++halo_stamp_;
     return s;
   }
@@ -152,6 +156,7 @@ private:
   std::vector<BusyTime> busy_;
   std::vector<SpinFlag> halo_ready_;  // (thread t's halo copies of the step with that stamp are in place)
   std::uint64_t halo_stamp_ = 0;
+  std::uint64_t routed_rows_ = 0;  // (the bond rows of the last route(): timing only)
   bool rebalance_ = true;
 };
 

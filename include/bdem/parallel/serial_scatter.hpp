@@ -28,11 +28,13 @@ public:
                                                   std::min(nb, (k + 1) * reduction_block),
                                                   f.bond_pass.partial(k), f.breakage.list());
     f.book_bonds(bond_blocks);
+    clock.lap(PhaseTimes::bonds);
     if (!f.breakage.empty()) {
       f.record_breakage();
       f.compact_breakage();
+      f.refresh_contacts();  // (the contacts a removed bond freed)
+      clock.lap(PhaseTimes::breakage);
     }
-    clock.lap(PhaseTimes::bonds);
     f.refresh_contacts();
     const auto& active = f.contact_pass.active();
     f.template contact_block<true>(active.data(), 0, active.size());

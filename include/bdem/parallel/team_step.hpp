@@ -85,6 +85,9 @@ public:
     std::size_t n = 0, nb = 0, bond_blocks = 0, particle_blocks = 0, contact_blocks = 0;
     std::chrono::steady_clock::time_point t_bonds{}, t_forces{}, t_boundaries{}, t_gathered{};
     int broke = 0;  // (set inside the region only, atomically)
+    // (timed: the breakage work in the start, between the passes and in the
+    // boundaries' thread, PhaseTimes::breakage)
+    double breakage_start_s = 0, breakage_mid_s = 0, breakage_compact_s = 0;
     std::uint64_t stamp = 0;  // (of the owned pass: its halo copies are ready once they carry it)
   };
 
@@ -184,6 +187,7 @@ protected:
   // One thread, once every thread is past the bonds and contacts: the
   // breakages in bond order, their record, and the contacts they free.
   void breakage(Step& s) {
+    const auto t0 = s.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     auto& f = s.f;
     auto& breaks = f.breakage.list();
     breaks.clear();
@@ -200,6 +204,7 @@ protected:
     std::set_difference(active.begin(), active.end(), previous_active_.begin(),
                         previous_active_.end(), std::back_inserter(freed_));
     f.template contact_block<false>(freed_.data(), 0, freed_.size(), contact_rows_.rows());
+    if (s.timed) s.breakage_mid_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   // Each particle's forces from the per-interaction rows, in interaction
   // order: bonds then contacts (WithBonds = false: the contacts only, added
@@ -259,7 +264,12 @@ protected:
     if (s.timed) s.t_forces = std::chrono::steady_clock::now();
     f.book_bonds(s.bond_blocks);
     f.book_contacts();
-    if (!f.breakage.empty()) f.compact_breakage();
+    if (!f.breakage.empty()) {
+      const auto t0 = s.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+      f.compact_breakage();
+      if (s.timed)
+        s.breakage_compact_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     f.boundaries.apply(f.boundaries.engine);
     if (s.timed) s.t_boundaries = std::chrono::steady_clock::now();
   }
@@ -338,9 +348,11 @@ protected:
           s.t_gathered != decltype(s.t_gathered){}
               ? std::chrono::duration<double>(now - s.t_gathered).count() - boundary_s
               : std::chrono::duration<double>(now - s.t_boundaries).count();
-      times.seconds[PhaseTimes::contacts] -= boundary_s + rest_s;
-      times.seconds[PhaseTimes::boundaries] += boundary_s;
+      times.seconds[PhaseTimes::contacts] -= boundary_s + rest_s + s.breakage_mid_s;
+      times.seconds[PhaseTimes::boundaries] += boundary_s - s.breakage_compact_s;
       times.seconds[PhaseTimes::integrate] += rest_s;
+      times.seconds[PhaseTimes::bonds] -= s.breakage_start_s;
+      times.seconds[PhaseTimes::breakage] += s.breakage_start_s + s.breakage_mid_s + s.breakage_compact_s;
     }
     return report;
   }
