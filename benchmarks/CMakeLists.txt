@@ -43,6 +43,10 @@ if(BDEM_BUILD_TESTS)
     $<TARGET_FILE:bench_quasi_static> --packing ${tiny} --rate 5 --strain 1e-3 --configs uniform:1,uniform:4)
   bdem_smoke_test(bench_step_tiny 0 "stdout.txt>particles 247 bonds "
     $<TARGET_FILE:bench_step> --packing ${tiny} --steps 20 --repeat 1 --warmup 10 --threads 1)
+  # (the post-peak case, with the bonds' rows removed as they break)
+  bdem_smoke_test(bench_step_post_peak_tiny 0 "stdout.txt>post-peak: timed from strain|stdout.txt>particles 247 bonds "
+    $<TARGET_FILE:bench_step> --packing ${tiny} --config ${PROJECT_SOURCE_DIR}/examples/configs/cyclic_default.json
+    --crack-faces off --rate 4 --post-peak 1.3 --steps 20 --repeat 1 --warmup 10 --threads 1)
 endif()
 
 # The YADE comparison driver (docs/PEERS.md), built only when asked:

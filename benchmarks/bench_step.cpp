@@ -7,6 +7,7 @@
 //   bench_step [--scale S] [--steps K] [--repeat R] [--warmup W] [--threads T[,T2...]]
 //              [--shuffle] [--no-reorder] [--packing-cache DIR] [--seed N]
 //              [--packing FILE] [--gamma G] [--scheme S] [--phases]
+//              [--config FILE] [--crack-faces on|off] [--rate R] [--post-peak M]
 //
 // Each of the R repeats times K consecutive steps; the median repeat is
 // reported (the machine is shared: medians, not means). Per-step cost is
@@ -34,9 +35,22 @@
 // reads one instead (examples/data/default_packing.txt is the default
 // cyclic sample). Bonds by Eq. 1 with gamma = --gamma (default 0.5, as the
 // default cyclic configuration).
+//   --config FILE  the model of a compression parameter file (its laws,
+//                  contacts, gamma and eps_c) instead of the built-in
+//                  defaults, e.g. examples/configs/cyclic_default.json (the
+//                  shipped model, whose broken bonds stay as crack faces);
+//   --crack-faces on|off  override the bond laws' crack_faces (off: a
+//                  broken bond's row is removed on the step it breaks);
+//   --rate R       the rig's strain rate, 1/s (default 0.1; the shipped
+//                  configuration loads at 4);
+//   --post-peak M  first load the sample to M x eps_c (past the peak when
+//                  M > 1: bonds break nearly every step), untimed, then
+//                  warm up and time the steps from there; reports the
+//                  bonds broken per timed step.
 #include "bench_options.hpp"
 
 #include <bdem/concrete.hpp>
+#include <bdem/concrete/config_json.hpp>
 #include <bdem/io/packing_text.hpp>
 #include <bdem/packing/generator.hpp>
 #include <bdem/rig/compression_rig.hpp>
@@ -50,6 +64,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <time.h>
@@ -72,6 +87,11 @@ struct Options {
   std::string scheme = "automatic";
   std::string packing;  // a packing file instead of a generated cylinder
   double gamma = 0.5;   // bonding range of Eq. 1 (examples/configs/cyclic_default.json)
+  bool gamma_set = false;  // (with --config: its gamma unless --gamma is given)
+  std::string config;      // a compression parameter file's model instead of the defaults
+  int crack_faces = -1;    // -1: as the model says
+  double rate = 0.1;       // the rig's strain rate [1/s]
+  double post_peak = 0;    // > 0: load to this multiple of eps_c before the warm-up
   std::string cache = ".";
   std::uint64_t seed = 1;
   unsigned vector_width = 0;  // 0: the widest this machine runs
@@ -82,7 +102,8 @@ Options parse(int argc, char** argv) {
   bench::Options args(argc, argv,
                       "bench_step [--scale S] [--steps K] [--repeat R] [--warmup W] [--threads T[,T2...]] "
                       "[--shuffle] [--no-reorder] [--packing-cache DIR] [--seed N] [--packing FILE] "
-                      "[--gamma G] [--scheme S] [--phases] [--vector-width W]");
+                      "[--gamma G] [--scheme S] [--phases] [--vector-width W] [--config FILE] "
+                      "[--crack-faces on|off] [--rate R] [--post-peak M]");
   while (args.next()) {
     if (args.is("--scale")) o.scale = args.number();
     else if (args.is("--steps")) o.steps = args.integer();
@@ -100,7 +121,18 @@ Options parse(int argc, char** argv) {
     else if (args.is("--phases")) o.phases = true;
     else if (args.is("--scheme")) o.scheme = args.text();
     else if (args.is("--packing")) o.packing = args.text();
-    else if (args.is("--gamma")) o.gamma = args.number();
+    else if (args.is("--gamma")) {
+      o.gamma = args.number();
+      o.gamma_set = true;
+    }
+    else if (args.is("--config")) o.config = args.text();
+    else if (args.is("--crack-faces")) {
+      const std::string v = args.text();
+      if (v != "on" && v != "off") args.fail("on or off");
+      o.crack_faces = v == "on";
+    }
+    else if (args.is("--rate")) o.rate = args.number();
+    else if (args.is("--post-peak")) o.post_peak = args.number();
     else if (args.is("--packing-cache")) o.cache = args.text();
     else if (args.is("--seed")) o.seed = std::uint64_t(args.integer());
     else if (args.is("--vector-width")) o.vector_width = unsigned(args.integer());
@@ -159,16 +191,28 @@ struct Case {
   double warm = 0;
   long warm_steps = 0;
   std::vector<double> per_step, cpu_per_step;
+  double start_strain = 0;                              // (after --post-peak's loading)
+  std::size_t timed_steps = 0, break_steps = 0, broke = 0;  // (bonds broken in the timed steps)
 #if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
   bdem::PhaseTimes after_warmup;  // (the phases of the timed and settling steps are the rest)
 #endif
 };
 
+// The model: the built-in defaults or --config's, with --gamma and --crack-faces.
+bdem::ConcreteParameters model_of(const Options& o, double* eps_c = nullptr) {
+  bdem::CompressionRunConfig cfg;
+  if (!o.config.empty()) bdem::read_compression_config(o.config, cfg);
+  if (eps_c) *eps_c = cfg.eps_c;
+  bdem::ConcreteParameters model = cfg.model;
+  if (o.config.empty() || o.gamma_set) model.bonding.gamma = o.gamma;
+  if (o.crack_faces >= 0) model.mortar.crack_faces = model.itz.crack_faces = o.crack_faces == 1;
+  return model;
+}
+
 Case make_case(const Options& o, const bdem::Packing<double>& packing, int threads) {
   // As the compression drivers (CompressionRunConfig): damping 0.3, safety 0.3, the
   // model's default laws with the bonding range of the default config.
-  bdem::ConcreteParameters model;
-  model.bonding.gamma = o.gamma;
+  const bdem::ConcreteParameters model = model_of(o);
   bdem::SimulationSettings<double> ss;
   ss.local_damping = 0.3;
   ss.time_step_safety = 0.3;
@@ -195,7 +239,7 @@ Case make_case(const Options& o, const bdem::Packing<double>& packing, int threa
   }
 #endif
   bdem::RigSettings<double> rs;
-  rs.strain_rate = 0.1;
+  rs.strain_rate = o.rate;
   const double d = packing.domain.get("diameter");
   rs.area = bdem::pi<double> * 0.25 * d * d;
   c.rig = std::make_unique<bdem::CompressionRig<bdem::ConcreteSimulation>>(
@@ -255,6 +299,11 @@ void report(const Options& o, const bdem::Packing<double>& packing, Case& c) {
 #endif
   std::printf("# threads %d, scheme %s, bond kernel lanes %u, flags: %s, warm-up %ld steps in %.3g s\n",
               c.threads, scheme.c_str(), lanes, BDEM_CXX_FLAGS, c.warm_steps, c.warm);
+  if (o.post_peak > 0)
+    std::printf("# post-peak: timed from strain %.3e (%.3g eps_c), crack faces %s; bonds broken per "
+                "timed step %.2f, steps with a break %.1f %%\n",
+                c.start_strain, o.post_peak, model_of(o).mortar.crack_faces ? "on" : "off",
+                double(c.broke) / double(c.timed_steps), 100.0 * double(c.break_steps) / double(c.timed_steps));
   std::printf("# repeats (us/step):");
   for (double v : c.per_step) std::printf(" %.1f", v * 1e6);
   std::printf("\n");
@@ -298,8 +347,15 @@ int main(int argc, char** argv) try {
   for (int t : o.threads) cases.push_back(make_case(o, packing, use_threads(t)));
 
   using clock = std::chrono::steady_clock;
+  double eps_c = 0;
+  (void)model_of(o, &eps_c);
   for (Case& c : cases) {
     use_threads(c.threads);
+    if (o.post_peak > 0) {  // (untimed: the loading to the post-peak strain)
+      const double target = o.post_peak * eps_c;
+      c.sim->run_while([&] { return c.rig->strain() < target; });
+      c.start_strain = c.rig->strain();
+    }
     const auto t0 = clock::now();
     c.sim->run(std::uint64_t(o.warmup));
     c.warm_steps = o.warmup;
@@ -335,7 +391,16 @@ int main(int argc, char** argv) try {
       if (cases.size() > 1) settle(c, o.steps);
       const auto t0 = clock::now();
       const double c0 = cpu_seconds();
-      c.sim->run(std::uint64_t(o.steps));
+      // (the count of broken bonds: a read after each step, on the master thread)
+      std::size_t before = std::as_const(*c.sim).bonds().broken.size(), done = 0;
+      c.sim->run_while([&] {
+        const std::size_t now = std::as_const(*c.sim).bonds().broken.size();
+        c.break_steps += now != before;
+        c.broke += now - before;
+        before = now;
+        return ++done < std::size_t(o.steps);
+      });
+      c.timed_steps += std::size_t(o.steps);
       c.per_step.push_back(std::chrono::duration<double>(clock::now() - t0).count() / double(o.steps));
       c.cpu_per_step.push_back((cpu_seconds() - c0) / double(o.steps));
     }
