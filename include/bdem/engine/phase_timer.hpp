@@ -13,7 +13,9 @@ struct PhaseTimes {
   // breakage: a step's breakages recorded, the removed rows compacted and
   // what the executors derive from the rows rebuilt (incidence, routes,
   // the active contacts), taken out of the phases it runs in.
-  enum Phase : std::size_t { neighbours, bonds, contacts, boundaries, integrate, observers, breakage, count };
+  enum Phase : std::size_t {
+    neighbours, bonds, contacts, boundaries, integrate, observers, breakage, count
+  };
   std::array<const char*, count> names{"neighbours", "bonds", "contacts+gather", "boundaries",
                                        "integrate", "observers", "breakage"};
   std::array<double, count> seconds{};

@@ -44,11 +44,15 @@ public:
     this->share_blocks();
     if (busy_.size() < T) busy_.resize(T);
     if (halo_ready_.size() < T) halo_ready_.resize(T);
-    const auto t0 = std::chrono::steady_clock::now();
-    const bool after_removal = f.times && routed_rows_ != f.bond_rows && f.breakage.rows_removed == f.bond_rows;
+    // (timed: routes rebuilt for rows a breakage removed are breakage work)
+    const bool after_removal =
+        f.times && routed_rows_ != f.bond_rows && f.breakage.rows_removed == f.bond_rows;
+    using clock = std::chrono::steady_clock;
+    const auto t0 = after_removal ? clock::now() : clock::time_point{};
     routes_.route(this->share_, f.particles, f.bonds, f.bond_rows, f.step);
     routed_rows_ = f.bond_rows;
-    if (after_removal) s.breakage_start_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (after_removal)
+      s.breakage_start_s = std::chrono::duration<double>(clock::now() - t0).count();
     s.stamp = ++halo_stamp_;
     return s;
   }

@@ -204,7 +204,8 @@ protected:
     std::set_difference(active.begin(), active.end(), previous_active_.begin(),
                         previous_active_.end(), std::back_inserter(freed_));
     f.template contact_block<false>(freed_.data(), 0, freed_.size(), contact_rows_.rows());
-    if (s.timed) s.breakage_mid_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (s.timed)
+      s.breakage_mid_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   // Each particle's forces from the per-interaction rows, in interaction
   // order: bonds then contacts (WithBonds = false: the contacts only, added
@@ -265,10 +266,11 @@ protected:
     f.book_bonds(s.bond_blocks);
     f.book_contacts();
     if (!f.breakage.empty()) {
-      const auto t0 = s.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+      using clock = std::chrono::steady_clock;
+      const auto t0 = s.timed ? clock::now() : clock::time_point{};
       f.compact_breakage();
       if (s.timed)
-        s.breakage_compact_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        s.breakage_compact_s = std::chrono::duration<double>(clock::now() - t0).count();
     }
     f.boundaries.apply(f.boundaries.engine);
     if (s.timed) s.t_boundaries = std::chrono::steady_clock::now();
@@ -352,7 +354,8 @@ protected:
       times.seconds[PhaseTimes::boundaries] += boundary_s - s.breakage_compact_s;
       times.seconds[PhaseTimes::integrate] += rest_s;
       times.seconds[PhaseTimes::bonds] -= s.breakage_start_s;
-      times.seconds[PhaseTimes::breakage] += s.breakage_start_s + s.breakage_mid_s + s.breakage_compact_s;
+      times.seconds[PhaseTimes::breakage] +=
+          s.breakage_start_s + s.breakage_mid_s + s.breakage_compact_s;
     }
     return report;
   }
