@@ -28,6 +28,17 @@ def interpolate(e, s, x):
     return None
 
 
+def envelope(e, s):
+    """The virgin-loading part of a cyclic curve (strain beyond every earlier strain)."""
+    env_e, env_s, top = [], [], float("-inf")
+    for x, y in zip(e, s):
+        if x > top:
+            env_e.append(x)
+            env_s.append(y)
+            top = x
+    return env_e, env_s
+
+
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
@@ -35,12 +46,7 @@ def main():
     eps_c = float(sys.argv[3]) if len(sys.argv) > 3 else json.load(open(f"{mono}/summary.json"))["eps_c"]
     em, sm = curve(mono)
     ec, sc = curve(cyc)
-    env_e, env_s, top = [], [], float("-inf")
-    for x, y in zip(ec, sc):
-        if x > top:
-            env_e.append(x)
-            env_s.append(y)
-            top = x
+    env_e, env_s = envelope(ec, sc)
     worst = (0.0, 0.0)
     print("eps/eps_c,cyclic_envelope_MPa,monotonic_MPa,difference_percent")
     for k in range(1, 41):
