@@ -23,6 +23,7 @@
 #include <bdem/core/error.hpp>
 #include <bdem/core/vector.hpp>
 #include <bdem/laws/concepts.hpp>
+#include <bdem/laws/parallel_bond.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -36,24 +37,9 @@ class BeamBond {
 public:
   using Scalar = S;
 
-  // PFC names in brackets, as ParallelBond's (friction as tan(pb_fa)).
-  struct Params {
-    S young = S(30e9);              // normal modulus [Pa]            (pb_emod)
-    S kratio = S(2.5);              // normal / shear stiffness, > 0  (pb_kratio)
-    S tensile_strength = S(4e6);    // [Pa]                           (pb_ten)
-    S cohesion = S(6e6);            // [Pa]                           (pb_coh)
-    S friction_coefficient = S(0);  // tan of the friction angle, >= 0 (tan pb_fa)
-
-    void validate(std::string_view context) const {
-      const std::string c(context);
-      require_positive(young, c + ": young");
-      require_positive(kratio, c + ": kratio");
-      require_positive(tensile_strength, c + ": tensile_strength");
-      require_positive(cohesion, c + ": cohesion");
-      require_non_negative(friction_coefficient, c + ": friction_coefficient");
-    }
-    S G() const { return young / kratio; }
-  };
+  // ParallelBond's parameters (PFC's pb_emod, pb_kratio, pb_ten, pb_coh,
+  // tan pb_fa); the moments follow from the same moduli.
+  using Params = typename ParallelBond<S>::Params;
 
   // The rotation strains the bond has taken up (the forces' strains live in
   // the bond store). Bending is a vector, of j relative to i, perpendicular
