@@ -150,7 +150,7 @@ public:
       const double l0 = rec[kLength];
       BondStrain<double> e{(frame.distance - l0) / l0, u / l0};
       State s;
-      std::memcpy(&s, rec + kState, sizeof(State));
+      std::memcpy(static_cast<void*>(&s), rec + kState, sizeof(State));  // State: trivially copyable
       const BondStress<double> out = Law::respond(params_[type], s, e);
       if (!setup) {
         std::memcpy(rec + kState, &s, sizeof(State));

@@ -363,7 +363,7 @@ protected:
   // Runs a step of s.threads (one: in the calling thread) with `alone` and
   // `thread(t)` of the executor.
   template <class Alone, class Thread>
-  static void run(Step& s, Alone&& alone, Thread&& thread) {
+  static void run(Step& s, Alone&& alone, [[maybe_unused]] Thread&& thread) {
     if (s.threads > 1) {
 #ifdef _OPENMP
 #pragma omp parallel num_threads(s.threads)
