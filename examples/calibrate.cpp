@@ -61,6 +61,7 @@ int run(int argc, char** argv) {
   settings.targets = opt.targets;
   settings.tolerance = opt.tolerance;
   settings.max_runs = opt.max_runs;
+  settings.fit_branch = opt.fit_branch;
   std::size_t index = 0;
   auto run_monotonic = [&](const bdem::ConcreteParameters& p) {
     auto test = bdem::make_concrete_test(packing, p, cfg.protocol, cfg.run);

@@ -64,6 +64,70 @@ void poisson_fit() {
   CHECK(std::abs(plain.result().error_nu) > 0.03);
 }
 
+// The branch fit on a closed-form response: E, f_c, eps_c and nu as in
+// poisson_fit (alpha already on target), and past the peak sigma = f_c
+// b^((x - 1)^2) with x = eps / eps_c, so sigma(2 eps_c) = b f_c, where b =
+// 0.2 (D / D0)^0.8 and D = compression_softening / (sigma_t / E_b): a
+// softening scale against the bond's cracking strain, invariant under both
+// scalings (as in the model), moved by the crushing ductility d. From b =
+// 0.2 the fit must reach the target curve's sigma(2 eps_c) / f_c within 10 %
+// (d near 2.6) with E, f_c and eps_c still on target.
+void branch_fit() {
+  ConcreteParameters start = fixtures::small_sample_concrete();
+  start.mortar.alpha = start.itz.alpha = 0.11;
+  const double D0 = start.mortar.compression_softening / (start.mortar.sigma_t / start.mortar.E_b);
+  auto response = [D0](const ConcreteParameters& p) {
+    const double a = p.mortar.alpha;
+    const double E = p.mortar.E_b * (1 + a) / 2, f_c = 0.5 * p.mortar.sigma_c;
+    const double eps_c = f_c / (0.6 * E) * std::pow(p.mortar.sigma_c / p.mortar.sigma_t / 4, -0.3);
+    const double nu = 0.16 - 0.04 * std::log(a / 0.3);
+    const double D = p.mortar.compression_softening / (p.mortar.sigma_t / p.mortar.E_b);
+    const double b = std::min(0.2 * std::pow(D / D0, 0.8), 0.95);
+    std::vector<CurveRow> rows;
+    for (int k = 0; k <= 800; ++k) {
+      CurveRow r;
+      r.strain = 4 * eps_c * k / 800.0;
+      const double x = r.strain / eps_c, n = E / (E - f_c / eps_c);
+      r.stress = x <= 1 ? f_c * n * x / (n - 1 + std::pow(x, n)) : f_c * std::pow(b, (x - 1) * (x - 1));
+      r.lateral_strain = nu * r.strain;
+      rows.push_back(r);
+    }
+    return rows;
+  };
+  CalibrationSettings settings;
+  settings.targets.E = 30e9;
+  settings.targets.f_c = 40e6;
+  settings.targets.nu = 0.2;
+  settings.targets.eps_c = 0.0022;
+  settings.max_runs = 10;
+  settings.fit_branch = true;
+  const auto report = calibrate(start, settings, response, [](const CalibrationRun& r) {
+    std::printf("  model run: E %+.2f %%, f_c %+.2f %%, eps_c %+.2f %%, nu %+.4f, branch at 2 eps_c %+.2f %% "
+                "(q %.3g, d %.3g)\n",
+                100 * r.error_E, 100 * r.error_f_c, 100 * r.error_eps_c, r.error_nu, 100 * r.error_2, r.q, r.d);
+  });
+  CHECK(report.converged);
+  const auto& best = report.result();
+  CHECK(std::abs(best.error_2) <= 0.10);
+  CHECK(std::abs(best.error_E) <= 0.05 && std::abs(best.error_f_c) <= 0.05 &&
+        std::abs(best.error_eps_c) <= 0.05 && std::abs(best.error_nu) <= 0.02);
+  CHECK(best.d > 1.8 && best.d < 4);
+  // The tensile softening is not the branch's parameter: against the
+  // cracking strain sigma_t / E_b (which both scalings keep) it is the
+  // start's, so the direct tension's G_F is left to the scalings.
+  auto tensile_ductility = [](const CyclicDamageBond<double>::Params& m) {
+    return m.tension_softening / (m.sigma_t / m.E_b);
+  };
+  CHECK_REL(tensile_ductility(best.params.mortar), tensile_ductility(start.mortar), 1e-12);
+  CHECK(best.params.mortar.shear_softening / start.mortar.shear_softening >
+        1.5 * best.params.mortar.tension_softening / start.mortar.tension_softening);
+  // Without the branch fit d stays 1 and the branch stays low.
+  settings.fit_branch = false;
+  const auto plain = calibrate(start, settings, response);
+  CHECK(plain.result().d == 1);
+  CHECK(plain.result().error_2 < -0.3);
+}
+
 int main() {
   const auto packing = fixtures::small_concrete_packing(0.02, 0.04, 4e-3, 6e-3, 0.55);
   std::printf("sample: %zu particles\n", packing.size());
@@ -125,5 +189,6 @@ int main() {
   const auto rerun = monotonic_response(check_rows);
   CHECK_REL(rerun.f_c, best.response.f_c, 1e-9);
   poisson_fit();
+  branch_fit();
   return check::report("calibration");
 }

@@ -10,9 +10,14 @@
 //   3. Poisson's ratio (fit_nu), before the shape: while nu is out of its
 //      tolerance, a run changes only the bonds' alpha = G_b/E_b (a secant on
 //      log alpha: nu falls as alpha grows) and the scalings.
-//   4. Stop when E, f_c, eps_c (and nu) are within their tolerances (and
-//      report the descending branch at 1.5, 2, 2.5 and 3 eps_c against the
-//      target curve), or after max_runs.
+//   4. The branch (fit_branch): the stress at 2 eps_c relative to f_c is
+//      invariant under both scalings, so a second shape parameter, the
+//      crushing ductility d (scale_crushing_ductility), is fitted to it by
+//      its own secant on log d in the same runs as q (each parameter moves
+//      mainly its own ratio; the secants take what remains).
+//   5. Stop when E, f_c, eps_c (and nu, and the branch at 2 eps_c) are
+//      within their tolerances (and report the descending branch at 1.5,
+//      2, 2.5 and 3 eps_c against the target curve), or after max_runs.
 // The run itself is a callback (a monotonic compression of the sample),
 // so the same loop calibrates any packing and any rig settings.
 #include <bdem/calibrate/scaling.hpp>
@@ -35,6 +40,8 @@ struct CalibrationSettings {
   bool fit_nu = true;               // fit Poisson's ratio through alpha
   double nu_tolerance = 0.02;       // absolute
   double alpha_min = 0.01, alpha_max = 1.0;
+  bool fit_branch = false;          // fit the stress at 2 eps_c through the crushing ductility d
+  double d_min = 0.1, d_max = 10;   // bounds of d
 
   void validate() const {
     targets.validate();
@@ -45,12 +52,14 @@ struct CalibrationSettings {
     require_positive(nu_tolerance, "calibration nu_tolerance");
     require(alpha_min > 0 && alpha_max > alpha_min, "calibration alpha range", alpha_max,
             "needs 0 < alpha_min < alpha_max");
+    require(d_min > 0 && d_max > d_min, "calibration ductility range", d_max, "needs 0 < d_min < d_max");
   }
 };
 
 struct CalibrationRun {
   ConcreteParameters params;
   double q = 1;                     // shape factor relative to the start
+  double d = 1;                     // crushing ductility factor relative to the start
   MonotonicResponse response;
   double seconds = 0;
   // Relative errors against the targets (response / target - 1).
@@ -67,6 +76,9 @@ struct CalibrationReport {
 };
 
 inline double shape_ratio(const MonotonicResponse& r) { return r.f_c / (r.E * r.eps_c); }
+// sigma(2 eps_c) / f_c, floored at 1 % (a branch that fell to nothing still
+// has a logarithm for the secant).
+inline double branch_ratio(const MonotonicResponse& r) { return std::max(r.stress_2 / r.f_c, 0.01); }
 
 inline void score_run(CalibrationRun& run, const MonotonicTargets& t) {
   const auto& r = run.response;
@@ -85,7 +97,8 @@ inline void score_run(CalibrationRun& run, const MonotonicTargets& t) {
 inline bool within(const CalibrationRun& r, const CalibrationSettings& s) {
   return std::abs(r.error_E) <= s.tolerance && std::abs(r.error_f_c) <= s.tolerance &&
          std::abs(r.error_eps_c) <= s.tolerance &&
-         (!s.fit_nu || std::abs(r.error_nu) <= s.nu_tolerance);
+         (!s.fit_nu || std::abs(r.error_nu) <= s.nu_tolerance) &&
+         (!s.fit_branch || std::abs(r.error_2) <= s.branch_tolerance);
 }
 
 // alpha = G_b/E_b of every bond x f.
@@ -106,7 +119,10 @@ inline CalibrationReport calibrate(
   const auto& t = settings.targets;
   const double target_shape = t.f_c / (t.E * t.eps_c);
   CalibrationReport report;
-  double q = 1;  // ductility factor relative to the start
+  double q = 1;  // shape factor relative to the start
+  double d = 1;  // crushing ductility factor relative to the start
+  const double target_branch = t.stress(2 * t.eps_c) / t.f_c;
+  std::vector<std::pair<double, double>> branch_history;  // (log d, log branch ratio)
   // (log q, log shape) of earlier runs for the secant.
   std::vector<std::pair<double, double>> shape_history;
   // (log alpha, nu) of earlier runs for the Poisson secant; the first step
@@ -118,6 +134,7 @@ inline CalibrationReport calibrate(
     CalibrationRun run;
     run.params = params;
     run.q = q;
+    run.d = d;
     const auto t0 = std::chrono::steady_clock::now();
     const auto rows = run_monotonic(params);
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -131,7 +148,8 @@ inline CalibrationReport calibrate(
                                  ": no usable monotonic response (E, f_c or eps_c missing)"));
     auto err = [&](const CalibrationRun& x) {
       return std::abs(x.error_E) + std::abs(x.error_f_c) + std::abs(x.error_eps_c) +
-             (settings.fit_nu ? std::abs(x.error_nu) / t.nu : 0.0);
+             (settings.fit_nu ? std::abs(x.error_nu) / t.nu : 0.0) +
+             (settings.fit_branch && std::isfinite(x.error_2) ? std::abs(x.error_2) : 0.0);
     };
     if (err(run) < err(report.runs[report.best])) report.best = report.runs.size() - 1;
     if (within(run, settings)) {
@@ -157,6 +175,7 @@ inline CalibrationReport calibrate(
                                      std::log(settings.alpha_max));
       params = scale_concrete(scale_alpha(params, std::exp(next - log_alpha)), k_stress, s_strain);
       shape_history.clear();
+      branch_history.clear();
       continue;
     }
     // Shape: secant on log q once two values of q were run, else a first
@@ -175,10 +194,28 @@ inline CalibrationReport calibrate(
       }
       log_q = std::clamp(log_q + miss / slope, std::log(settings.q_min), std::log(settings.q_max));
     }
-    // New shape factor, then the exact scalings measured on this run (they
-    // leave the shape unchanged; the next run measures what q did).
-    params = scale_concrete(scale_shape(params, settings.shape, std::exp(log_q) / q), k_stress, s_strain);
+    // Branch: the same secant on log d (its history restarts with alpha).
+    double log_d = std::log(d);
+    if (settings.fit_branch && std::isfinite(r.stress_2) &&
+        std::abs(run.error_2) > 0.5 * settings.branch_tolerance) {
+      branch_history.push_back({log_d, std::log(branch_ratio(r))});
+      double slope = crushing_ductility_sensitivity;
+      const std::size_t n = branch_history.size();
+      if (n >= 2 && branch_history[n - 1].first != branch_history[n - 2].first) {
+        const double s = (branch_history[n - 1].second - branch_history[n - 2].second) /
+                         (branch_history[n - 1].first - branch_history[n - 2].first);
+        if (s > 0.1 * crushing_ductility_sensitivity) slope = s;  // (keep the known direction)
+      }
+      log_d = std::clamp(log_d + (std::log(target_branch) - std::log(branch_ratio(r))) / slope,
+                         std::log(settings.d_min), std::log(settings.d_max));
+    }
+    // New shape factors, then the exact scalings measured on this run (they
+    // leave the shape unchanged; the next run measures what q and d did).
+    params = scale_concrete(scale_crushing_ductility(scale_shape(params, settings.shape, std::exp(log_q) / q),
+                                                     std::exp(log_d) / d),
+                            k_stress, s_strain);
     q = std::exp(log_q);
+    d = std::exp(log_d);
   }
   return report;
 }

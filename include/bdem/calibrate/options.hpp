@@ -18,6 +18,7 @@ struct CalibrateOptions {
   MonotonicTargets targets;
   int max_runs = 6, threads = 0;
   double tolerance = 0.05;
+  bool fit_branch = false;
 };
 
 namespace detail {
@@ -66,11 +67,14 @@ inline CalibrateOptions parse_calibrate_options(int argc, char** argv) {
     else if (a == "--tolerance") o.tolerance = detail::positive_option(a, value());
     else if (a == "--max-runs") o.max_runs = detail::count_option(a, value(), 1);
     else if (a == "--threads") o.threads = detail::count_option(a, value(), 1);
+    else if (a == "--fit-branch") o.fit_branch = true;
     else if (a == "--help" || a == "-h") {
       std::printf("usage: %s --config START.json [--out DIR] [--E Pa] [--nu -] [--f_c Pa] [--eps_c -]\n"
-                  "          [--tolerance 0.05] [--max-runs 6] [--threads N]\n"
+                  "          [--tolerance 0.05] [--max-runs 6] [--threads N] [--fit-branch]\n"
                   "  Targets default to the reference concrete (MODEL.md 7): E 30 GPa, nu 0.2,\n"
-                  "  f_c 40 MPa, eps_c 0.0022, Popovics/Thorenfeldt descending branch.\n", argv[0]);
+                  "  f_c 40 MPa, eps_c 0.0022, Popovics/Thorenfeldt descending branch.\n"
+                  "  --fit-branch: also fit the stress at 2 eps_c (within 10 %%) through the\n"
+                  "  bonds' crushing ductility (compressive and shear softening scales).\n", argv[0]);
       std::exit(0);
     } else throw Error("unknown option '" + a + "' (see --help)");
   }

@@ -26,10 +26,11 @@ inline TensionTargets fib2010_tension_targets(double f_c) {
 // After each calibration run.
 inline void print_calibration_run(const CalibrationRun& r) {
   std::printf("  -> E %.3f GPa (%+.1f %%), f_c %.2f MPa (%+.1f %%), eps_c %.3e (%+.1f %%), "
-              "nu %.3f (alpha %.4g); sigma at 1.5/2/2.5/3 eps_c %+.1f/%+.1f/%+.1f/%+.1f %%, %.0f s\n",
+              "nu %.3f (alpha %.4g); sigma at 1.5/2/2.5/3 eps_c %+.1f/%+.1f/%+.1f/%+.1f %% "
+              "(q %.3g, d %.3g), %.0f s\n",
               r.response.E / 1e9, 100 * r.error_E, r.response.f_c / 1e6, 100 * r.error_f_c, r.response.eps_c,
               100 * r.error_eps_c, r.response.nu, r.params.mortar.alpha, 100 * r.error_1_5, 100 * r.error_2,
-              100 * r.error_2_5, 100 * r.error_3, r.seconds);
+              100 * r.error_2_5, 100 * r.error_3, r.q, r.d, r.seconds);
 }
 
 inline double total_seconds(const CalibrationReport& report) {

@@ -38,7 +38,8 @@ config::Json calibration_report_json(const CalibrationReport& report, const Mono
                          {"error_E", r.error_E}, {"error_f_c", r.error_f_c}, {"error_eps_c", r.error_eps_c},
                          {"error_nu", r.error_nu}, {"error_1.5", r.error_1_5}, {"error_2", r.error_2},
                          {"error_2.5", r.error_2_5}, {"error_3", r.error_3}, {"alpha", r.params.mortar.alpha},
-                         {"shape_factor_q", r.q}, {"seconds", r.seconds}});
+                         {"shape_factor_q", r.q}, {"crushing_ductility_d", r.d},
+                         {"seconds", r.seconds}});
   }
   j["total_seconds"] = total_seconds(report);
   return j;

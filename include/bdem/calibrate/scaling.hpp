@@ -63,6 +63,25 @@ inline ConcreteParameters scale_compressive_strength(ConcreteParameters p, doubl
   return p;
 }
 
+// Crushing ductility d: the compressive and shear softening scales and the
+// residual compaction x d, the tensile ones kept (so the direct tension's
+// G_F stays): the descending branch of compression past the peak falls
+// more slowly as d grows, while the peak hardly moves (RESULTS.md: the
+// V2/V3 trials of the start file).
+inline ConcreteParameters scale_crushing_ductility(ConcreteParameters p, double d) {
+  require_positive(d, "crushing ductility factor d");
+  for (auto* b : {&p.mortar, &p.itz}) {
+    b->compression_softening *= d;
+    b->shear_softening *= d;
+    b->residual_compaction *= d;
+  }
+  return p;
+}
+// Expected d log(sigma(2 eps_c) / f_c) / d log d, the branch fit's first
+// secant step (the V2/V3 trials: x3 on both scales took the branch at 2
+// eps_c from 0.12 to 0.48 f_c, a slope near 1.3).
+inline constexpr double crushing_ductility_sensitivity = 1.0;
+
 enum class ShapeParameter { compressive_strength, ductility };
 
 inline ConcreteParameters scale_shape(const ConcreteParameters& p, ShapeParameter which, double q) {
