@@ -57,6 +57,9 @@ void poisson_fit() {
         std::abs(best.error_eps_c) <= 0.05);
   CHECK(best.params.itz.alpha == best.params.mortar.alpha);
   CHECK(best.params.mortar.alpha < 0.15 && best.params.mortar.alpha > 0.07);
+  // No Poisson step larger than the settings allow (alpha x e^0.5 at most).
+  for (std::size_t k = 1; k < alphas.size(); ++k)
+    CHECK(std::abs(std::log(alphas[k] / alphas[k - 1])) <= settings.max_log_alpha_step * (1 + 1e-12));
   // Without the Poisson fit alpha stays and nu stays off target.
   settings.fit_nu = false;
   const auto plain = calibrate(start, settings, response);

@@ -40,6 +40,10 @@ struct CalibrationSettings {
   bool fit_nu = true;               // fit Poisson's ratio through alpha
   double nu_tolerance = 0.02;       // absolute
   double alpha_min = 0.01, alpha_max = 1.0;
+  // Largest change of log alpha in one run: alpha also moves the strength
+  // (on the 75 x 150 mm sample a first step of x 3.3 took f_c from 37 to
+  // over 60 MPa), so the Poisson secant walks rather than jumps.
+  double max_log_alpha_step = 0.5;
   bool fit_branch = false;          // fit the stress at 2 eps_c through the crushing ductility d
   double d_min = 0.1, d_max = 10;   // bounds of d
 
@@ -52,6 +56,7 @@ struct CalibrationSettings {
     require_positive(nu_tolerance, "calibration nu_tolerance");
     require(alpha_min > 0 && alpha_max > alpha_min, "calibration alpha range", alpha_max,
             "needs 0 < alpha_min < alpha_max");
+    require_positive(max_log_alpha_step, "calibration max_log_alpha_step");
     require(d_min > 0 && d_max > d_min, "calibration ductility range", d_max, "needs 0 < d_min < d_max");
   }
 };
@@ -171,8 +176,10 @@ inline CalibrationReport calibrate(
                          (nu_history[n - 1].first - nu_history[n - 2].first);
         if (s < 0.1 * nu_sensitivity) slope = s;  // (keep the known direction)
       }
-      const double next = std::clamp(log_alpha + (t.nu - r.nu) / slope, std::log(settings.alpha_min),
-                                     std::log(settings.alpha_max));
+      const double step = std::clamp((t.nu - r.nu) / slope, -settings.max_log_alpha_step,
+                                     settings.max_log_alpha_step);
+      const double next =
+          std::clamp(log_alpha + step, std::log(settings.alpha_min), std::log(settings.alpha_max));
       params = scale_concrete(scale_alpha(params, std::exp(next - log_alpha)), k_stress, s_strain);
       shape_history.clear();
       branch_history.clear();
