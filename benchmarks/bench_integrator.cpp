@@ -3,7 +3,7 @@
 // thread, median of 31 repeats of 5 sweeps
 // (docs/archive/PERFORMANCE-history-2026-12-22.md, 2.11).
 // Usage: bench_integrator [N ...]   (default 10000 1000000)
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/threads.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/integrate/leapfrog.hpp>
 

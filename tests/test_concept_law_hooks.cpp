@@ -5,7 +5,7 @@
 // reordering swaps a bond's ends.
 #include "check.hpp"
 
-#include <bdem/core/bond_batch.hpp>
+#include <bdem/parallel/bond_batch.hpp>
 #include <bdem/core/bonds.hpp>
 #include <bdem/laws/concepts.hpp>
 #include <bdem/laws/cpm_bond.hpp>

@@ -361,7 +361,7 @@ void integrator_terms() {
   CHECK(compared >= 10);
 }
 
-// The bond kernel's vector widths (core/bond_batch.hpp) give the same bits
+// The bond kernel's vector widths (parallel/bond_batch.hpp) give the same bits
 // as the scalar code, through breakage and contacts; widths this machine
 // does not run are refused.
 void vector_width_independence() {

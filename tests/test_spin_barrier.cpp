@@ -1,4 +1,4 @@
-// SpinBarrier (core/parallel.hpp), the team step's waits: no thread leaves
+// SpinBarrier (parallel/threads.hpp), the team step's waits: no thread leaves
 // a wait before every thread has arrived, and each sees what the others
 // wrote before it; with more threads than cores too (the short spin, then
 // yields). SpinFlag, the owned pass's halo wait: a reader that waits for
@@ -6,7 +6,7 @@
 // std::threads: neither needs anything of OpenMP.
 #include "check.hpp"
 
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/threads.hpp>
 
 #include <algorithm>
 #include <atomic>

@@ -5,7 +5,7 @@
 //   bond_coeff TYPE name value name value ...   (the law's Params by name)
 //
 // Per bond and step the same code as bdem's engine: the pair frame and the
-// objective shear-displacement update of core/pair_kinematics.hpp, the
+// objective shear-displacement update of parallel/pair_kinematics.hpp, the
 // strains (|d| - L0) / L0 and u_s / L0, the law's respond(), the force
 // -A (sigma_n n + tau) at the contact point, its torques. The geometry is
 // bdem's Eq. 1 bond (packing/bonding.hpp): L0 the distance when the bond is
@@ -29,7 +29,7 @@
 #include "lammps_headers.hpp"
 #include "law_fields.hpp"
 
-#include <bdem/core/pair_kinematics.hpp>
+#include <bdem/parallel/pair_kinematics.hpp>
 #include <bdem/core/vector.hpp>
 #include <bdem/laws/concepts.hpp>
 

@@ -5,7 +5,7 @@
 #include <bdem/core/bonds.hpp>
 #include <bdem/core/contacts.hpp>
 #include <bdem/core/error.hpp>
-#include <bdem/core/pair_kinematics.hpp>
+#include <bdem/parallel/pair_kinematics.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/core/phase_table.hpp>
 #include <bdem/core/vector.hpp>

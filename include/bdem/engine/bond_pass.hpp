@@ -5,13 +5,13 @@
 // (direct), written per bond for a later gather (arrays), or added only to
 // the sides a thread owns (owned; ghost: a thread's copies of another's
 // bonds, without outputs or books). Each block writes its own sums.
-#include <bdem/core/bond_batch.hpp>
+#include <bdem/parallel/bond_batch.hpp>
 #include <bdem/core/bonds.hpp>
 #include <bdem/core/error.hpp>
-#include <bdem/core/pair_kinematics.hpp>
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/pair_kinematics.hpp>
+#include <bdem/parallel/threads.hpp>
 #include <bdem/core/particles.hpp>
-#include <bdem/core/prefetch.hpp>
+#include <bdem/parallel/prefetch.hpp>
 #include <bdem/engine/breakage.hpp>
 #include <bdem/engine/force_rows.hpp>
 #include <bdem/laws/concepts.hpp>
@@ -240,7 +240,7 @@ public:
     if constexpr (std::is_same_v<S, double>) {
       if (kernels_.kinematics) {
         // In batches of 16 bonds: the kinematics and strains in vector lanes
-        // (core/bond_batch.hpp), the laws (their vector path where they have
+        // (parallel/bond_batch.hpp), the laws (their vector path where they have
         // one, BondLawLanes, and bond by bond for the rest), the forces and
         // torques in lanes, then outputs and forces to the particles in bond
         // order. The same operations per bond as one(): bit-identical.
@@ -361,7 +361,7 @@ public:
 private:
   static_assert(BondLawLanesFor<BondLawLanes<BondLaw>, BondLaw>,
                 "BondLawLanes<Law>: Table, Kernel, vector_path, table() and kernel() as in "
-                "core/bond_batch.hpp; a law with moments has no vector path");
+                "parallel/bond_batch.hpp; a law with moments has no vector path");
 
   // A law with moments (laws/concepts.hpp, BondRotation): the rotation of j
   // relative to i over the step as outer-fibre strains, R / L0 times its
@@ -394,7 +394,7 @@ private:
 
   // One batch of the store's rows, `first` on (this block's or the next
   // one's), into the cache: every column the bond pass reads, and for
-  // writing those it writes (core/prefetch.hpp). Three batches ahead: the
+  // writing those it writes (parallel/prefetch.hpp). Three batches ahead: the
   // best of the distances measured in docs/PERFORMANCE.md, section 2.9.
   static constexpr std::size_t bond_prefetch_distance = 3 * BondBatch::size;
   static void prefetch_bond_rows(const Bonds& B, std::size_t first, BondDelivery pass,

@@ -5,7 +5,7 @@
 // its own slots, summed in list order afterwards, however and whenever
 // each was evaluated.
 #include <bdem/core/contacts.hpp>
-#include <bdem/core/pair_kinematics.hpp>
+#include <bdem/parallel/pair_kinematics.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/core/phase_table.hpp>
 #include <bdem/engine/force_rows.hpp>

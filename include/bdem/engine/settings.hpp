@@ -3,7 +3,7 @@
 // policies bundled in one struct, and the settings of a run, checked once
 // at construction.
 #include <bdem/core/error.hpp>
-#include <bdem/core/reorder.hpp>
+#include <bdem/engine/reorder.hpp>
 #include <bdem/core/vector.hpp>
 #include <bdem/integrate/concepts.hpp>
 #include <bdem/laws/concepts.hpp>
@@ -73,7 +73,7 @@ struct SimulationSettings {
   // (at most every time_step_interval steps) as well as at rebuilds.
   bool adaptive_time_step = false;
   std::uint64_t time_step_interval = 100;
-  // Doubles per vector lane set in the bond kernel (core/bond_batch.hpp):
+  // Doubles per vector lane set in the bond kernel (parallel/bond_batch.hpp):
   // 0 the widest this machine runs, 1 scalar, 2 SSE2, 4 AVX, 8 AVX-512F.
   // Results do not depend on it (bit for bit).
   unsigned vector_width = 0;

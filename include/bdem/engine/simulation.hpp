@@ -26,7 +26,7 @@
 #include <bdem/core/error.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/core/phase_table.hpp>
-#include <bdem/core/reorder.hpp>
+#include <bdem/engine/reorder.hpp>
 #include <bdem/engine/bond_pass.hpp>
 #include <bdem/engine/breakage.hpp>
 #include <bdem/engine/candidates.hpp>
@@ -217,7 +217,7 @@ public:
     }
   }
 
-  // Sorts the particles along a space-filling curve (core/reorder.hpp) and
+  // Sorts the particles along a space-filling curve (engine/reorder.hpp) and
   // renumbers bonds (re-sorted by particle), contacts (history kept) and
   // the Verlet reference positions; boundaries follow through their
   // `reorder` handler. Returns the order applied (new k = old order[k]).

@@ -11,7 +11,7 @@ template <class S>
 struct IntegratorSettings {
   S local_damping = S(0);              // Cundall alpha_d in [0, 1)
   Vec3<S> gravity = Vec3<S>::Zero();   // body acceleration [m/s^2]
-  // Doubles per vector lane set (core/lanes.hpp) for an integrator that
+  // Doubles per vector lane set (parallel/lanes.hpp) for an integrator that
   // has vector kernels: 0 the widest this machine runs, 1 scalar.
   unsigned vector_width = 0;
 };

@@ -7,12 +7,12 @@
 // alpha_d |F_k| against the sign of its velocity component; it is
 // frame-dependent by design and acts only on the resultant.
 //
-// Parallel over particles (core/parallel.hpp): each particle's update is
+// Parallel over particles (parallel/threads.hpp): each particle's update is
 // independent; the energy sums are taken over fixed blocks, so the report
 // is bit-identical for any thread count, and a loop too small to share
 // runs without entering OpenMP.
-#include <bdem/core/parallel.hpp>
-#include <bdem/core/prefetch.hpp>
+#include <bdem/parallel/threads.hpp>
+#include <bdem/parallel/prefetch.hpp>
 #include <bdem/integrate/concepts.hpp>
 
 #include <algorithm>
@@ -21,7 +21,7 @@
 #include <type_traits>
 #include <vector>
 
-#include <bdem/core/lanes.hpp>
+#include <bdem/parallel/lanes.hpp>
 
 namespace bdem {
 
@@ -100,7 +100,7 @@ inline std::size_t leapfrog_lanes(ParticleStore<double>& p, double dt,
   const std::size_t n = p.size();
   for (; i + W <= b1; i += W) {
     // The rows leapfrog_prefetch_distance ahead, as the bond pass does
-    // (core/prefetch.hpp): seven streams at once outrun the hardware's
+    // (parallel/prefetch.hpp): seven streams at once outrun the hardware's
     // prefetcher once the particles leave the cache.
     if (const std::size_t a = i + leapfrog_prefetch_distance; a + W <= n) {
       prefetch_rows<W>(force + a);
@@ -225,7 +225,7 @@ struct Leapfrog {
     return reduce(partial.data(), block_count(n));
   }
 
-  // The update of particles [b0, b1) (one block of core/parallel.hpp);
+  // The update of particles [b0, b1) (one block of parallel/threads.hpp);
   // writes the block's kinetic energy, damping work, gravity work and
   // largest squared move to partial[0..3]. An engine that runs its own
   // team calls this per block and reduce() after; advance() does both.

@@ -111,7 +111,7 @@ public:
 
 private:
   // The bending strain taken up so far, carried with the pair as the engine
-  // carries the shear displacement (core/pair_kinematics.hpp): onto the
+  // carries the shear displacement (parallel/pair_kinematics.hpp): onto the
   // plane perpendicular to the current normal, turned with the pair about
   // it, at its old length (a rigid motion bends nothing).
   static Vec3<S> carried(const Vec3<S>& b, const BondRotation<S>& r) {

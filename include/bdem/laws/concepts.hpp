@@ -119,7 +119,7 @@ concept LawStateLayout =
 //   bending = (R / L0) ((w_j - w_i) dt)_perp,   twist = (R / L0) (w_j - w_i) . n dt,
 // and what the law needs to carry a bending history with the pair: the
 // current normal and the pair's turn about it, (w_i + w_j) . n dt / 2 (as
-// the engine carries the shear displacement, core/pair_kinematics.hpp).
+// the engine carries the shear displacement, parallel/pair_kinematics.hpp).
 template <class S>
 struct BondRotation {
   Vec3<S> normal = Vec3<S>::Zero();
@@ -185,7 +185,7 @@ template <class L>
 concept MomentBondLaw = BondLaw<L> && MomentKernel<L>;
 
 // --- Hook 4: a vector path ---------------------------------------------------------
-// A specialisation of BondLawLanes<L> (core/bond_batch.hpp) evaluates the
+// A specialisation of BondLawLanes<L> (parallel/bond_batch.hpp) evaluates the
 // law's common case in vector lanes; the primary template says
 // `vector_path = false`. What the bond pass needs of it:
 template <class Lanes, class L>

@@ -1,6 +1,6 @@
 #pragma once
 // The vector path of CyclicDamageBond<double> for the common case of a
-// bond batch (core/bond_batch.hpp, BondLawLanes): the bond stays on its
+// bond batch (parallel/bond_batch.hpp, BondLawLanes): the bond stays on its
 // envelopes' elastic side or unloads, and does not slip or fail. That is
 // most bonds in most steps; the kernel evaluates them W at a time, writes
 // the kappa that grew (still elastic), and leaves every other bond (damage
@@ -14,8 +14,8 @@
 // Why: the scalar law branches on the sign of the strain, which is close to
 // random from bond to bond (the lateral bonds of a compressed cylinder are
 // in tension, the axial ones in compression), and was a quarter of the step.
-#include <bdem/core/bond_batch.hpp>
-#include <bdem/core/lanes.hpp>
+#include <bdem/parallel/bond_batch.hpp>
+#include <bdem/parallel/lanes.hpp>
 #include <bdem/laws/cyclic_damage_bond.hpp>
 
 #include <cstddef>

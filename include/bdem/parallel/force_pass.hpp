@@ -4,7 +4,7 @@
 // step; with ForceScheme::automatic, one thread scatters and a team tries
 // both team executors and keeps the faster (SchemeTrial). Every choice
 // gives the same bits.
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/threads.hpp>
 #include <bdem/engine/phase_timer.hpp>
 #include <bdem/engine/settings.hpp>
 #include <bdem/parallel/executor.hpp>

@@ -6,7 +6,7 @@
 // candidate order): the same additions in the same order as the one-thread
 // scatter, so forces, positions and every output are bit-identical for any
 // thread count. Runs on any number of threads (ForceScheme::gather).
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/threads.hpp>
 #include <bdem/parallel/executor.hpp>
 #include <bdem/parallel/team_step.hpp>
 

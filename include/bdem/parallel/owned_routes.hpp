@@ -5,9 +5,9 @@
 // other threads it reads, copied each step into rows of its own. And the
 // split of the bond blocks between the threads, moved towards equal times.
 #include <bdem/core/bonds.hpp>
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/threads.hpp>
 #include <bdem/core/particles.hpp>
-#include <bdem/core/prefetch.hpp>
+#include <bdem/parallel/prefetch.hpp>
 #include <bdem/parallel/team_step.hpp>
 
 #include <algorithm>

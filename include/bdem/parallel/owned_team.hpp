@@ -6,7 +6,7 @@
 // routes, ghosts and halo: owned_routes.hpp). The contacts go through rows
 // and a gather, as in gather_team.hpp. A thread waits, before its first
 // read of a halo row, for the threads that copy its halo rows.
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/threads.hpp>
 #include <bdem/parallel/executor.hpp>
 #include <bdem/parallel/owned_routes.hpp>
 #include <bdem/parallel/team_step.hpp>

@@ -4,7 +4,7 @@
 // the same in candidate order; the boundaries run, and the integrator
 // advances every particle. The order of additions the team executors
 // reproduce bit for bit.
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/threads.hpp>
 #include <bdem/engine/phase_timer.hpp>
 #include <bdem/parallel/executor.hpp>
 

@@ -5,7 +5,7 @@
 // fork and join, which cost more than the two waits (docs/PERFORMANCE.md,
 // section 2.16).
 #include <bdem/core/error.hpp>
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/threads.hpp>
 
 #include <cstddef>
 #include <exception>

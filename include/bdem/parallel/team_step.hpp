@@ -13,7 +13,7 @@
 // (BoundaryCalls::sums_only): the team then integrates at once, and the
 // sums run after the join.
 #include <bdem/core/error.hpp>
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/threads.hpp>
 #include <bdem/engine/phase_timer.hpp>
 #include <bdem/parallel/executor.hpp>
 

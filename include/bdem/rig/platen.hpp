@@ -14,8 +14,8 @@
 // the same touches in the same order, so the same bits.
 // GluedLayer (below): the particles glued to a platen for a direct tension
 // test.
-#include <bdem/core/pair_kinematics.hpp>
-#include <bdem/core/parallel.hpp>
+#include <bdem/parallel/pair_kinematics.hpp>
+#include <bdem/parallel/threads.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/laws/concepts.hpp>
 

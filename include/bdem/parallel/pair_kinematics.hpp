@@ -7,7 +7,7 @@
 // the mean spin about the normal (twist), then incremented by v_t dt, as in
 // PFC and YADE (Smilauer et al., Yade documentation, "ScGeom"). A rigid-body motion therefore leaves |u_s| unchanged and
 // adds nothing to it.
-#include <bdem/core/lanes.hpp>
+#include <bdem/parallel/lanes.hpp>
 #include <bdem/core/vector.hpp>
 
 #include <cmath>
@@ -92,7 +92,7 @@ inline void advance_shear_displacement(Vec3<S>& u_s, const PairFrame<S>& f, cons
 
 
 #if defined(BDEM_HAS_LANES)
-// W = L::width pairs at once, one per lane (core/lanes.hpp): pair_frame()
+// W = L::width pairs at once, one per lane (parallel/lanes.hpp): pair_frame()
 // and advance_shear_displacement() for pair l in lane l, with the same IEEE
 // operations in the same order per lane and the branches of the scalar code
 // as exact selects, so each result is bit-identical to the scalar calls.

@@ -3,7 +3,7 @@
 // structure-of-arrays form: the kinematics and strains before the laws, the
 // force and torques after them. A law may add a vector path for its common
 // case (BondLawLanes below); the bonds it leaves go through the law's
-// scalar respond(). Written once on Lanes<W> (core/lanes.hpp) and compiled for W = 2
+// scalar respond(). Written once on Lanes<W> (parallel/lanes.hpp) and compiled for W = 2
 // (SSE2), 4 (AVX) and 8 (AVX-512F); bond_batch_kernels(width) picks them at
 // run time. Every width does the scalar code's operations per bond, so all
 // give bit-identical results (tests/test_vector_width.cpp).
@@ -14,8 +14,8 @@
 // at 2, 4 and 8 lanes: docs/PERFORMANCE.md).
 #include <bdem/core/error.hpp>
 #include <bdem/core/law_state_column.hpp>
-#include <bdem/core/lanes.hpp>
-#include <bdem/core/pair_kinematics.hpp>
+#include <bdem/parallel/lanes.hpp>
+#include <bdem/parallel/pair_kinematics.hpp>
 #include <bdem/core/phase_table.hpp>
 #include <bdem/core/vector.hpp>
 
