@@ -3,10 +3,10 @@
 // history per bond. Broken bonds are compacted out, unless their law keeps
 // the pair as a crack face (the row stays); their records are kept for
 // crack output.
+#include <bdem/core/law_state.hpp>
 #include <bdem/core/law_state_column.hpp>
 #include <bdem/core/phase_table.hpp>
 #include <bdem/core/vector.hpp>
-#include <bdem/laws/concepts.hpp>
 
 #include <algorithm>
 #include <cstddef>

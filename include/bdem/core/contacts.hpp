@@ -9,10 +9,12 @@
 // reference: the contact pushes only for further approach, as a plastically
 // compacted contact would, instead of springing the crushed overlap back at
 // once (which would create energy from nothing).
+#include <bdem/core/pair_list.hpp>
 #include <bdem/core/vector.hpp>
-#include <bdem/search/concepts.hpp>
 
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace bdem {

@@ -17,7 +17,7 @@
 // column's); a law's scalar respond() works on a joined copy that
 // with_state() writes back, so the law itself sees one struct.
 #include <bdem/core/error.hpp>
-#include <bdem/laws/concepts.hpp>  // SplitLawState
+#include <bdem/core/law_state.hpp>  // SplitLawState
 
 #include <concepts>
 #include <cstddef>

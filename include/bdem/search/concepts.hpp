@@ -6,7 +6,9 @@
 // (within_range below, the single predicate every backend uses), and
 // returns it as compressed rows: for each i, the j > i in ascending order.
 // Bonding (Eq. 1) uses scale = 1 + gamma, margin = 0; contact candidates
-// use scale = 1, margin = Verlet skin.
+// use scale = 1, margin = Verlet skin. The rows are a PairList
+// (core/pair_list.hpp, where the contact store reads them).
+#include <bdem/core/pair_list.hpp>
 #include <bdem/core/vector.hpp>
 
 #include <concepts>
@@ -15,19 +17,6 @@
 #include <vector>
 
 namespace bdem {
-
-struct PairList {
-  std::vector<Index> offsets{0};  // row i is neighbours[offsets[i] .. offsets[i+1])
-  std::vector<Index> neighbours;  // j > i, ascending within a row
-
-  std::size_t rows() const { return offsets.size() - 1; }
-  std::size_t size() const { return neighbours.size(); }
-  void clear() {
-    offsets.assign(1, 0);
-    neighbours.clear();
-  }
-  friend bool operator==(const PairList&, const PairList&) = default;
-};
 
 template <class S>
 inline bool within_range(const Vec3<S>& xi, const Vec3<S>& xj, S ri, S rj, S scale, S margin) {
