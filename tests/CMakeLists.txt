@@ -55,6 +55,23 @@ foreach(header IN LISTS BDEM_HEADERS)
   set_tests_properties(${target} PROPERTIES LABELS header)
 endforeach()
 
+# The layout of include/bdem: core/ includes only core/, the parallel/
+# kernels only core/ and each other, no header over 600 lines
+# (layers.cmake). layers_breach runs the same check on three headers that
+# break each rule once, so that a check that passes everything fails.
+add_test(NAME layers
+         COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+set(breach ${CMAKE_CURRENT_BINARY_DIR}/layers_breach)
+file(WRITE ${breach}/bdem/core/upward.hpp "#pragma once\n#include <bdem/core/vector.hpp>\n #  include <bdem/laws/concepts.hpp>\n")
+string(REPEAT "//\n" 601 long_text)
+file(WRITE ${breach}/bdem/long.hpp "${long_text}")
+file(WRITE ${breach}/bdem/parallel/lanes.hpp "#pragma once\n#include <bdem/parallel/threads.hpp>\n#include <bdem/engine/settings.hpp>\n")
+add_test(NAME layers_breach
+         COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${breach} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+set_tests_properties(layers_breach PROPERTIES PASS_REGULAR_EXPRESSION
+  "bdem/core/upward.hpp includes <bdem/laws/concepts.hpp>[^\n]*\nbdem/long.hpp has 601 lines[^\n]*\nbdem/parallel/lanes.hpp includes <bdem/engine/settings.hpp>[^\n]*\n.*layers: 3 breach")
+
 # A downstream project consumes the installed package (find_package(bdem)).
 add_test(NAME install_and_consume
          COMMAND ${CMAKE_COMMAND}
