@@ -5,8 +5,8 @@
 //    (the owned pass: each thread scatters into its own particles, bonds
 //    across owners evaluated as ghosts), the same again on a second
 //    2-thread run, and 2 threads with the automatic choice (its trial
-//    alternates the two-pass gather and the owned pass over the first
-//    steps); also with a second boundary besides the rig's;
+//    takes turns of the two-pass gather, the owned pass and one thread
+//    over the first steps); also with a second boundary besides the rig's;
 //  * a thread's integration that begins inside a block (its per-particle
 //    terms) gives the block's one-thread sums;
 //  * the bond kernel's vector widths give the bits of the scalar kernel;
@@ -174,7 +174,7 @@ void thread_count_independence() {
   const Outcome gather1 = crush(1, ForceScheme::gather, steps);
   const Outcome team = crush(2, ForceScheme::owned, steps);
   const Outcome again = crush(2, ForceScheme::owned, steps);
-  const Outcome chosen = crush(2, ForceScheme::automatic, steps);  // tries both, then keeps one
+  const Outcome chosen = crush(2, ForceScheme::automatic, steps);  // tries all three, keeps one
   std::printf("crushed sample: %zu particles, %zu bonds broken, %zu contacts touching, stress %.6g Pa\n",
               direct.particles.size(), direct.broken.size(), direct.active, direct.stress);
   CHECK(direct.broken.size() > 50);  // the breakage path ran
@@ -183,9 +183,10 @@ void thread_count_independence() {
   CHECK(same(direct, team));
   CHECK(same(team, again));
   CHECK(same(direct, chosen));
-  // The automatic choice's trial alternates the schemes every 16 steps; with
+  // The automatic choice's trial changes the executor every 16 steps; with
   // no bond broken in the trial, the owned pass's ghost copies must be
-  // renewed after each gather round (TeamRoutes), not rebuilt.
+  // renewed after each gather and one-thread round (TeamRoutes), not
+  // rebuilt.
   const std::uint64_t trial = 112;
   const Outcome slow_direct = crush(1, ForceScheme::direct, trial, 0, 3);
   const Outcome slow_chosen = crush(2, ForceScheme::automatic, trial, 0, 3);
@@ -196,11 +197,17 @@ void thread_count_independence() {
   const std::uint64_t trial_steps = Sim::scheme_trial_round * Sim::scheme_trial_rounds;
   const std::uint64_t long_run = trial_steps + Sim::scheme_retrial_interval + trial_steps + 8;
   std::vector<std::uint64_t> trial_starts, choices;
+  std::vector<ForceScheme> kept;
+  bool threads_kept = true;  // (a one-thread step gives the OpenMP threads back)
   const Outcome retried = crush(2, ForceScheme::automatic, long_run, 0, 3, 0, true, false, [&](Sim& s) {
     ForceScheme last = ForceScheme::automatic;
     s.run_while([&] {
+#ifdef _OPENMP
+      threads_kept = threads_kept && omp_get_max_threads() == 2;
+#endif
       const ForceScheme now = s.team_scheme_chosen();
       if (now != last) (now == ForceScheme::automatic ? trial_starts : choices).push_back(s.step_count());
+      if (now != last && now != ForceScheme::automatic) kept.push_back(now);
       last = now;
       return s.step_count() < long_run;
     });
@@ -210,11 +217,15 @@ void thread_count_independence() {
   for (auto c : choices) std::printf(" %llu", (unsigned long long)c);
   std::printf(", trial again after step");
   for (auto c : trial_starts) std::printf(" %llu", (unsigned long long)c);
+  std::printf(", kept");
+  for (auto k : kept)
+    std::printf(" %s", k == ForceScheme::owned ? "owned" : k == ForceScheme::gather ? "gather" : "one thread");
   std::printf("\n");
+  CHECK(threads_kept);
   CHECK(choices.size() == 2 && trial_starts.size() == 1);
-  // (the step after the trial's last runs the choice; the chosen scheme
-  // then runs scheme_retrial_interval steps)
-  CHECK(choices.size() == 2 && choices[0] == trial_steps + 1);
+  // (the choice is made once the trial's last step has run; the chosen
+  // scheme then runs scheme_retrial_interval steps)
+  CHECK(choices.size() == 2 && choices[0] == trial_steps);
   CHECK(trial_starts.size() == 1 && !choices.empty() &&
         trial_starts[0] == choices[0] + Sim::scheme_retrial_interval);
   CHECK(choices.size() == 2 && choices[1] == trial_starts[0] + trial_steps);

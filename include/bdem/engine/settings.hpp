@@ -33,7 +33,8 @@ concept SimulationModel =
 
 // How bond and contact forces reach the particles.
 enum class ForceScheme : std::uint8_t {
-  automatic = 0,  // direct on one thread; on a team gather or owned, whichever runs faster
+  automatic = 0,  // direct on one thread; with more threads gather, owned or one thread
+                  // (direct), whichever runs faster (parallel/force_pass.hpp, SchemeTrial)
   direct = 1,     // always one thread, scatter into the particle arrays
   gather = 2,     // two-pass (per-interaction arrays, per-particle sums), any thread count
   owned = 3,      // each thread scatters into the particles it owns; bonds across owners

@@ -89,8 +89,9 @@ public:
     bool sums_only = false;
   };
 
-  // The team executors' knobs (parallel/), for tests and experiments: the
-  // scheme automatic chose (automatic while a trial runs), the split of the
+  // The team executors' knobs (parallel/), for tests and experiments: what
+  // automatic chose for the steps a team could run (gather, owned or
+  // direct: one thread; automatic while a trial runs), the split of the
   // owned pass (parallel/owned_routes.hpp; the results do not depend on it).
   ForceScheme team_scheme_chosen() const { return forces_.team_scheme_chosen(); }
   void set_owned_split(std::vector<std::size_t> split) { forces_.owned().set_split(std::move(split)); }

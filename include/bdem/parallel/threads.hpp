@@ -128,6 +128,31 @@ private:
   alignas(64) std::atomic<std::uint64_t> stamp_{0};
 };
 
+// Holds the calling thread's OpenMP team size at one while it lives
+// (team_size() then gives 1), and restores the size it found: a step the
+// automatic force scheme runs on one thread starts no team in its
+// integration or boundaries either, so that no thread of it waits for
+// another.
+class OneThreadScope {
+public:
+  OneThreadScope() {
+#ifdef _OPENMP
+    threads_ = omp_get_max_threads();
+    omp_set_num_threads(1);
+#endif
+  }
+  ~OneThreadScope() {
+#ifdef _OPENMP
+    omp_set_num_threads(threads_);
+#endif
+  }
+  OneThreadScope(const OneThreadScope&) = delete;
+  OneThreadScope& operator=(const OneThreadScope&) = delete;
+
+private:
+  [[maybe_unused]] int threads_ = 1;
+};
+
 // Calls f(block_index, begin, end) for every block of [0, n), on `threads`
 // threads (static schedule: thread k gets the k-th contiguous share of the
 // blocks, so a thread's items are contiguous in memory).
