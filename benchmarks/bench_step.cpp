@@ -295,6 +295,7 @@ void report(const Options& o, const bdem::Packing<double>& packing, Case& c) {
   if (o.scheme == "automatic" && c.threads > 1)
     scheme += sim.team_scheme_chosen() == bdem::ForceScheme::owned    ? " (chose owned)"
               : sim.team_scheme_chosen() == bdem::ForceScheme::gather ? " (chose gather)"
+              : sim.team_scheme_chosen() == bdem::ForceScheme::direct ? " (chose one thread)"
                                                                       : " (trial running)";
 #endif
   std::printf("# threads %d, scheme %s, bond kernel lanes %u, flags: %s, warm-up %ld steps in %.3g s\n",
@@ -360,9 +361,10 @@ int main(int argc, char** argv) try {
     c.sim->run(std::uint64_t(o.warmup));
     c.warm_steps = o.warmup;
 #if defined(BDEM_SIMULATION_HAS_VECTOR_WIDTH)
-    // A team's automatic choice tries both schemes over its first 96 team
-    // steps: the timed steps are those of the scheme it keeps. (Capped, in
-    // case the sample is too small for a team and no trial runs.)
+    // A team's automatic choice tries the gather, the owned team and one
+    // thread over its first 144 steps (older engines: the two teams over
+    // 96): the timed steps are those of the one it keeps. (Capped, in case
+    // the sample is too small for a team and no trial runs.)
     for (int k = 0; k < 200 && c.threads > 1 && o.scheme == "automatic" &&
                     c.sim->team_scheme_chosen() == bdem::ForceScheme::automatic;
          ++k, ++c.warm_steps)

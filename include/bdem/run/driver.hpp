@@ -26,14 +26,18 @@ inline double load_average() {
 // A team of threads meets several times a step; when other processes keep
 // the cores busy, each meeting waits for a thread the system has taken
 // off its core, and the team runs many times slower than one thread
-// (docs/PERFORMANCE.md, "Threads on a busy machine"). Says so before a run.
+// (docs/PERFORMANCE.md, "Threads on a busy machine"). The automatic force
+// scheme then falls back to one thread for its steps (SchemeTrial), after
+// a trial that runs the team too, and again at every retrial; a forced
+// scheme and the neighbour search do not. Says so before a run.
 inline void warn_if_cores_busy(int threads) {
   const unsigned cores = std::thread::hardware_concurrency();
   const double load = load_average();
   if (threads > 1 && cores > 0 && load >= 0 && load + threads > cores + 0.5)
     std::fprintf(stderr,
-                 "warning: %d threads on %u cores with a load average of %.1f: the team will wait for "
-                 "preempted threads and may run slower than --threads 1\n",
+                 "warning: %d threads on %u cores with a load average of %.1f: a team will wait for "
+                 "preempted threads (the automatic force scheme falls back to one thread when that is "
+                 "faster; --threads 1 skips its trial)\n",
                  threads, cores, load);
 }
 
