@@ -3,7 +3,7 @@
 // policies bundled in one struct, and the settings of a run, checked once
 // at construction.
 #include <bdem/core/error.hpp>
-#include <bdem/core/reorder.hpp>
+#include <bdem/engine/reorder.hpp>
 #include <bdem/core/vector.hpp>
 #include <bdem/integrate/concepts.hpp>
 #include <bdem/laws/concepts.hpp>
@@ -33,7 +33,8 @@ concept SimulationModel =
 
 // How bond and contact forces reach the particles.
 enum class ForceScheme : std::uint8_t {
-  automatic = 0,  // direct on one thread; on a team gather or owned, whichever runs faster
+  automatic = 0,  // direct on one thread; with more threads gather, owned or one thread
+                  // (direct), whichever runs faster (parallel/force_pass.hpp, SchemeTrial)
   direct = 1,     // always one thread, scatter into the particle arrays
   gather = 2,     // two-pass (per-interaction arrays, per-particle sums), any thread count
   owned = 3,      // each thread scatters into the particles it owns; bonds across owners
@@ -73,7 +74,7 @@ struct SimulationSettings {
   // (at most every time_step_interval steps) as well as at rebuilds.
   bool adaptive_time_step = false;
   std::uint64_t time_step_interval = 100;
-  // Doubles per vector lane set in the bond kernel (core/bond_batch.hpp):
+  // Doubles per vector lane set in the bond kernel (parallel/bond_batch.hpp):
   // 0 the widest this machine runs, 1 scalar, 2 SSE2, 4 AVX, 8 AVX-512F.
   // Results do not depend on it (bit for bit).
   unsigned vector_width = 0;

@@ -26,7 +26,7 @@
 #include <bdem/core/error.hpp>
 #include <bdem/core/particles.hpp>
 #include <bdem/core/phase_table.hpp>
-#include <bdem/core/reorder.hpp>
+#include <bdem/engine/reorder.hpp>
 #include <bdem/engine/bond_pass.hpp>
 #include <bdem/engine/breakage.hpp>
 #include <bdem/engine/candidates.hpp>
@@ -89,8 +89,9 @@ public:
     bool sums_only = false;
   };
 
-  // The team executors' knobs (parallel/), for tests and experiments: the
-  // scheme automatic chose (automatic while a trial runs), the split of the
+  // The team executors' knobs (parallel/), for tests and experiments: what
+  // automatic chose for the steps a team could run (gather, owned or
+  // direct: one thread; automatic while a trial runs), the split of the
   // owned pass (parallel/owned_routes.hpp; the results do not depend on it).
   ForceScheme team_scheme_chosen() const { return forces_.team_scheme_chosen(); }
   void set_owned_split(std::vector<std::size_t> split) { forces_.owned().set_split(std::move(split)); }
@@ -217,7 +218,7 @@ public:
     }
   }
 
-  // Sorts the particles along a space-filling curve (core/reorder.hpp) and
+  // Sorts the particles along a space-filling curve (engine/reorder.hpp) and
   // renumbers bonds (re-sorted by particle), contacts (history kept) and
   // the Verlet reference positions; boundaries follow through their
   // `reorder` handler. Returns the order applied (new k = old order[k]).
