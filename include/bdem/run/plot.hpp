@@ -25,8 +25,12 @@ inline void write_stress_strain_plot(const std::filesystem::path& folder, const 
        "set xlabel 'axial strain [10^{-3}]'\nset ylabel 'axial stress [MPa]'\n"
        "set grid\n"
        "set title '" << title << " compression (bdem)'\n"
+       "# The lateral strain of the mid-height mantle grows without bound once\n"
+       "# fragments leave the sample: the axis spans the axial strain both ways.\n"
+       "stats 'curve.csv' using ($5*1e3) skip 1 nooutput name 'axial'\n"
+       "set xrange [-1.05*axial_max:1.05*axial_max]\n"
        "plot 'curve.csv' using ($5*1e3):($6/1e6) with lines lw 2 lc rgb '#1f4e9c' title 'axial', \\\n"
-       "     'curve.csv' using (-$7*1e3):($6/1e6) with lines lw 1 lc rgb '#c0504d' title 'lateral (expansion, negative)'\n";
+       "     'curve.csv' using (-$7*1e3):($6/1e6) with lines lw 1 lc rgb '#c0504d' title 'lateral (expansion, negative; clipped)'\n";
   g.close();
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     const std::string cmd = "cd '" + folder.string() + "' && gnuplot stress_strain.gp";
