@@ -12,31 +12,37 @@
 
 using namespace bdem;
 
-// The Poisson step on a model response in closed form (fast, noise-free),
-// built to obey the scalings exactly: E = E_b (1 + alpha) / 2, f_c =
-// sigma_c / 2, eps_c = f_c / (0.6 E) (sigma_c / sigma_t / 4)^-0.3 (the
-// shape ratio grows with the compressive strength factor), nu = 0.16 -
-// 0.04 ln(alpha / 0.3). From alpha 0.3 the fit must reach nu 0.2 +- 0.02
-// (alpha near 0.11) and still put E, f_c and eps_c on target.
+// A model response in closed form (fast, noise-free), built to obey the
+// scalings exactly: E = E_b (1 + alpha) / 2, f_c = sigma_c / 2, eps_c = f_c
+// / (0.6 E) (sigma_c / sigma_t / 4)^-0.3 (the shape ratio grows with the
+// compressive strength factor), nu = 0.16 - 0.04 ln(alpha / 0.3); a
+// Popovics curve with these E, f_c, eps_c to 4 eps_c, or past the peak
+// sigma = f_c b^((x - 1)^2), x = eps / eps_c, when a branch ratio b > 0 is
+// given (sigma(2 eps_c) = b f_c).
+std::vector<CurveRow> closed_form_rows(const ConcreteParameters& p, double b = 0) {
+  const double a = p.mortar.alpha;
+  const double E = p.mortar.E_b * (1 + a) / 2, f_c = 0.5 * p.mortar.sigma_c;
+  const double eps_c = f_c / (0.6 * E) * std::pow(p.mortar.sigma_c / p.mortar.sigma_t / 4, -0.3);
+  const double nu = 0.16 - 0.04 * std::log(a / 0.3);
+  std::vector<CurveRow> rows;
+  for (int k = 0; k <= 800; ++k) {
+    CurveRow r;
+    r.strain = 4 * eps_c * k / 800.0;
+    const double x = r.strain / eps_c, n = E / (E - f_c / eps_c);
+    r.stress = (x <= 1 || b <= 0) ? f_c * n * x / (n - 1 + std::pow(x, n)) : f_c * std::pow(b, (x - 1) * (x - 1));
+    r.lateral_strain = nu * r.strain;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// The Poisson step on the closed-form response: from alpha 0.3 the fit
+// must reach nu 0.2 +- 0.02 (alpha near 0.11) and still put E, f_c and
+// eps_c on target.
 void poisson_fit() {
   ConcreteParameters start = fixtures::small_sample_concrete();
   start.mortar.alpha = start.itz.alpha = 0.3;
-  auto response = [](const ConcreteParameters& p) {
-    const double a = p.mortar.alpha;
-    const double E = p.mortar.E_b * (1 + a) / 2, f_c = 0.5 * p.mortar.sigma_c;
-    const double eps_c = f_c / (0.6 * E) * std::pow(p.mortar.sigma_c / p.mortar.sigma_t / 4, -0.3);
-    const double nu = 0.16 - 0.04 * std::log(a / 0.3);
-    std::vector<CurveRow> rows;
-    for (int k = 0; k <= 400; ++k) {  // a Popovics curve with these E, f_c, eps_c
-      CurveRow r;
-      r.strain = 4 * eps_c * k / 400.0;
-      const double x = r.strain / eps_c, n = E / (E - f_c / eps_c);
-      r.stress = f_c * n * x / (n - 1 + std::pow(x, n));
-      r.lateral_strain = nu * r.strain;
-      rows.push_back(r);
-    }
-    return rows;
-  };
+  auto response = [](const ConcreteParameters& p) { return closed_form_rows(p); };
   CalibrationSettings settings;
   settings.targets.E = 30e9;
   settings.targets.f_c = 40e6;
@@ -67,35 +73,20 @@ void poisson_fit() {
   CHECK(std::abs(plain.result().error_nu) > 0.03);
 }
 
-// The branch fit on a closed-form response: E, f_c, eps_c and nu as in
-// poisson_fit (alpha already on target), and past the peak sigma = f_c
-// b^((x - 1)^2) with x = eps / eps_c, so sigma(2 eps_c) = b f_c, where b =
-// 0.2 (D / D0)^0.8 and D = compression_softening / (sigma_t / E_b): a
-// softening scale against the bond's cracking strain, invariant under both
-// scalings (as in the model), moved by the crushing ductility d. From b =
-// 0.2 the fit must reach the target curve's sigma(2 eps_c) / f_c within 10 %
-// (d near 2.6) with E, f_c and eps_c still on target.
+// The branch fit on the closed-form response (alpha already on target)
+// with the branch ratio b = 0.2 (D / D0)^0.8, D = compression_softening /
+// (sigma_t / E_b): a softening scale against the bond's cracking strain,
+// invariant under both scalings (as in the model), moved by the crushing
+// ductility d. From b = 0.2 the fit must reach the target curve's
+// sigma(2 eps_c) / f_c within 10 % (d near 2.6) with E, f_c and eps_c still
+// on target.
 void branch_fit() {
   ConcreteParameters start = fixtures::small_sample_concrete();
   start.mortar.alpha = start.itz.alpha = 0.11;
   const double D0 = start.mortar.compression_softening / (start.mortar.sigma_t / start.mortar.E_b);
   auto response = [D0](const ConcreteParameters& p) {
-    const double a = p.mortar.alpha;
-    const double E = p.mortar.E_b * (1 + a) / 2, f_c = 0.5 * p.mortar.sigma_c;
-    const double eps_c = f_c / (0.6 * E) * std::pow(p.mortar.sigma_c / p.mortar.sigma_t / 4, -0.3);
-    const double nu = 0.16 - 0.04 * std::log(a / 0.3);
     const double D = p.mortar.compression_softening / (p.mortar.sigma_t / p.mortar.E_b);
-    const double b = std::min(0.2 * std::pow(D / D0, 0.8), 0.95);
-    std::vector<CurveRow> rows;
-    for (int k = 0; k <= 800; ++k) {
-      CurveRow r;
-      r.strain = 4 * eps_c * k / 800.0;
-      const double x = r.strain / eps_c, n = E / (E - f_c / eps_c);
-      r.stress = x <= 1 ? f_c * n * x / (n - 1 + std::pow(x, n)) : f_c * std::pow(b, (x - 1) * (x - 1));
-      r.lateral_strain = nu * r.strain;
-      rows.push_back(r);
-    }
-    return rows;
+    return closed_form_rows(p, std::min(0.2 * std::pow(D / D0, 0.8), 0.95));
   };
   CalibrationSettings settings;
   settings.targets.E = 30e9;

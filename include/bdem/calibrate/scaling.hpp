@@ -39,20 +39,6 @@ inline ConcreteParameters scale_concrete(ConcreteParameters p, double k, double 
   return p;
 }
 
-// Softening ductility q: every softening scale x q, strengths kept (a
-// shape parameter: more ductile bonds descend more slowly after the peak;
-// its effect on the shape ratio was measured to be weak, see RESULTS.md).
-inline ConcreteParameters scale_ductility(ConcreteParameters p, double q) {
-  require_positive(q, "ductility factor q");
-  for (auto* b : {&p.mortar, &p.itz}) {
-    b->tension_softening *= q;
-    b->compression_softening *= q;
-    b->shear_softening *= q;
-    b->residual_compaction *= q;
-  }
-  return p;
-}
-
 // Compressive strength factor q: sigma_c of every bond x q (the default
 // shape parameter: bonds that crush earlier round the curve before the
 // peak, lowering f_c / (E eps_c); the residual plateau follows rho_c).
@@ -66,8 +52,8 @@ inline ConcreteParameters scale_compressive_strength(ConcreteParameters p, doubl
 // Crushing ductility d: the compressive and shear softening scales and the
 // residual compaction x d, the tensile ones kept (so the direct tension's
 // G_F stays): the descending branch of compression past the peak falls
-// more slowly as d grows, while the peak hardly moves (RESULTS.md: the
-// V2/V3 trials of the start file).
+// more slowly as d grows, while the peak hardly moves (the V2/V3 trials of
+// docs/archive/RESULTS-40x80-2026-12-22.md).
 inline ConcreteParameters scale_crushing_ductility(ConcreteParameters p, double d) {
   require_positive(d, "crushing ductility factor d");
   for (auto* b : {&p.mortar, &p.itz}) {
@@ -77,6 +63,18 @@ inline ConcreteParameters scale_crushing_ductility(ConcreteParameters p, double 
   }
   return p;
 }
+
+// Softening ductility q: every softening scale x q, strengths kept (a
+// shape parameter: more ductile bonds descend more slowly after the peak;
+// its effect on the shape ratio was measured to be weak, docs/archive/RESULTS-40x80-2026-12-22.md):
+// the crushing ductility and the tensile softening together.
+inline ConcreteParameters scale_ductility(ConcreteParameters p, double q) {
+  require_positive(q, "ductility factor q");
+  p.mortar.tension_softening *= q;
+  p.itz.tension_softening *= q;
+  return scale_crushing_ductility(p, q);
+}
+
 // Expected d log(sigma(2 eps_c) / f_c) / d log d, the branch fit's first
 // secant step (the V2/V3 trials: x3 on both scales took the branch at 2
 // eps_c from 0.12 to 0.48 f_c, a slope near 1.3).
