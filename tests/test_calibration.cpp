@@ -36,6 +36,17 @@ std::vector<CurveRow> closed_form_rows(const ConcreteParameters& p, double b = 0
   return rows;
 }
 
+// The reference concrete's targets (MODEL.md 7), up to 10 runs.
+CalibrationSettings reference_settings() {
+  CalibrationSettings settings;
+  settings.targets.E = 30e9;
+  settings.targets.f_c = 40e6;
+  settings.targets.nu = 0.2;
+  settings.targets.eps_c = 0.0022;
+  settings.max_runs = 10;
+  return settings;
+}
+
 // The Poisson step on the closed-form response: from alpha 0.3 the fit
 // must reach nu 0.2 +- 0.02 (alpha near 0.11) and still put E, f_c and
 // eps_c on target.
@@ -43,12 +54,7 @@ void poisson_fit() {
   ConcreteParameters start = fixtures::small_sample_concrete();
   start.mortar.alpha = start.itz.alpha = 0.3;
   auto response = [](const ConcreteParameters& p) { return closed_form_rows(p); };
-  CalibrationSettings settings;
-  settings.targets.E = 30e9;
-  settings.targets.f_c = 40e6;
-  settings.targets.nu = 0.2;
-  settings.targets.eps_c = 0.0022;
-  settings.max_runs = 10;
+  CalibrationSettings settings = reference_settings();
   std::vector<double> alphas;
   const auto report = calibrate(start, settings, response, [&](const CalibrationRun& r) {
     alphas.push_back(r.params.mortar.alpha);
@@ -88,12 +94,7 @@ void branch_fit() {
     const double D = p.mortar.compression_softening / (p.mortar.sigma_t / p.mortar.E_b);
     return closed_form_rows(p, std::min(0.2 * std::pow(D / D0, 0.8), 0.95));
   };
-  CalibrationSettings settings;
-  settings.targets.E = 30e9;
-  settings.targets.f_c = 40e6;
-  settings.targets.nu = 0.2;
-  settings.targets.eps_c = 0.0022;
-  settings.max_runs = 10;
+  CalibrationSettings settings = reference_settings();
   settings.fit_branch = true;
   const auto report = calibrate(start, settings, response, [](const CalibrationRun& r) {
     std::printf("  model run: E %+.2f %%, f_c %+.2f %%, eps_c %+.2f %%, nu %+.4f, branch at 2 eps_c %+.2f %% "
