@@ -43,13 +43,18 @@ if(BDEM_BUILD_TESTS)
                    $<TARGET_FILE:lammps_concrete> --config ${PROJECT_SOURCE_DIR}/examples/configs/monotonic_default.json
                    --diameter 0.02 --height 0.04 --out ${work} --bdem ${work}/bdem --max-strain 2.6e-3
                    --output-every 50)
-  # The cyclic protocol of the shipped cyclic file, cut at 3e-3: two
-  # unloadings (one before the peak) and the reloads, both codes.
+  # The cyclic protocol of the shipped cyclic file, cut at 2.2e-3: the
+  # unloading from 1.1e-3 (at this small sample's peak), the reload to
+  # sigma_min and the reload through the peak, both codes. Not further:
+  # past the peak the two codes break different bonds (418 against 444 at
+  # the next stress-triggered turn, 5 %, with the 75 x 150 mm calibration),
+  # so that turn moves by rows; a row-by-row comparison holds only while
+  # the damage states agree (the broken-bond count at the peak is checked).
   set(work ${CMAKE_CURRENT_BINARY_DIR}/concrete_cyclic_np2)
   add_test(NAME lammps_concrete_cyclic_np2
            COMMAND ${check} ${work} 2 ${work}/bdem/curve.csv --
                    $<TARGET_FILE:lammps_concrete> --config ${PROJECT_SOURCE_DIR}/examples/configs/cyclic_default.json
-                   --diameter 0.02 --height 0.04 --out ${work} --bdem ${work}/bdem --max-strain 3e-3)
+                   --diameter 0.02 --height 0.04 --out ${work} --bdem ${work}/bdem --max-strain 2.2e-3)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/restart)
   add_test(NAME lammps_restart_np2_np3
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_restart.py $<TARGET_FILE:lmp_bdem>
