@@ -47,6 +47,14 @@ if(BDEM_BUILD_TESTS)
   bdem_smoke_test(bench_step_post_peak_tiny 0 "stdout.txt>post-peak: timed from strain|stdout.txt>particles 247 bonds "
     $<TARGET_FILE:bench_step> --packing ${tiny} --config ${PROJECT_SOURCE_DIR}/examples/configs/cyclic_default.json
     --crack-faces off --rate 4 --post-peak 1.3 --steps 20 --repeat 1 --warmup 10 --threads 1)
+  # (forced breaks, crack faces on and off: every primed bond breaks in the
+  # step it was primed for, 1 and 4 a step over 2 x 3 forced steps)
+  foreach(faces on off)
+    bdem_smoke_test(bench_step_force_breaks_${faces}_tiny 0
+      "stdout.txt>B 1: 6 primed in 6 forced steps, broken in the step primed for: 6 of 6 (per step min 1, max 1)|stdout.txt>B 4: 24 primed in 6 forced steps, broken in the step primed for: 24 of 24 (per step min 4, max 4)|stdout.txt>forced_breaks 4 particles 247 bonds "
+      $<TARGET_FILE:bench_step> --packing ${tiny} --config ${PROJECT_SOURCE_DIR}/examples/configs/cyclic_default.json
+      --crack-faces ${faces} --force-breaks 1,4 --steps 3 --repeat 2 --warmup 10 --threads 1 --phases)
+  endforeach()
 endif()
 
 # The YADE comparison driver (docs/PEERS.md), built only when asked:

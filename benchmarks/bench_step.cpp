@@ -8,6 +8,7 @@
 //              [--shuffle] [--no-reorder] [--packing-cache DIR] [--seed N]
 //              [--packing FILE] [--gamma G] [--scheme S] [--phases]
 //              [--config FILE] [--crack-faces on|off] [--rate R] [--post-peak M]
+//              [--force-breaks B[,B2...]]
 //
 // Each of the R repeats times K consecutive steps; the median repeat is
 // reported (the machine is shared: medians, not means). Per-step cost is
@@ -47,7 +48,25 @@
 //                  M > 1: bonds break nearly every step), untimed, then
 //                  warm up and time the steps from there; reports the
 //                  bonds broken per timed step.
+//   --force-breaks B  the cost of a step that breaks B bonds, at any size:
+//                  after the warm-up, each repeat times, per case and per B,
+//                  --steps pairs of two-step units, alternated (ABAB..., the
+//                  first of a pair alternating too): one with no bond made
+//                  to break, one whose first step breaks B bonds picked at
+//                  random and primed (forced_breaks.hpp), untimed, to break
+//                  there through the engine's own breakage path. The second
+//                  step of a unit carries what a team defers to the next
+//                  step (the rebuild of its incidence or routes after
+//                  removed rows). Reported: a step without (half the median
+//                  unit without), a step with B breaks (the median unit with,
+//                  less a step without), their ratio, the median of the
+//                  pairs' ratios (2 with / without - 1), the primed bonds
+//                  that broke in the step they were primed for (else exit 3),
+//                  and with --phases the phases of both kinds of unit. Both
+//                  kinds step the same sample in turn: the crack faces and
+//                  contacts the breaks leave weigh on both.
 #include "bench_options.hpp"
+#include "forced_breaks.hpp"
 
 #include <bdem/concrete.hpp>
 #include <bdem/concrete/config_json.hpp>
@@ -56,6 +75,7 @@
 #include <bdem/rig/compression_rig.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -64,6 +84,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -92,6 +113,7 @@ struct Options {
   int crack_faces = -1;    // -1: as the model says
   double rate = 0.1;       // the rig's strain rate [1/s]
   double post_peak = 0;    // > 0: load to this multiple of eps_c before the warm-up
+  std::vector<std::size_t> force_breaks;  // --force-breaks: bonds made to break per forced step
   std::string cache = ".";
   std::uint64_t seed = 1;
   unsigned vector_width = 0;  // 0: the widest this machine runs
@@ -103,7 +125,7 @@ Options parse(int argc, char** argv) {
                       "bench_step [--scale S] [--steps K] [--repeat R] [--warmup W] [--threads T[,T2...]] "
                       "[--shuffle] [--no-reorder] [--packing-cache DIR] [--seed N] [--packing FILE] "
                       "[--gamma G] [--scheme S] [--phases] [--vector-width W] [--config FILE] "
-                      "[--crack-faces on|off] [--rate R] [--post-peak M]");
+                      "[--crack-faces on|off] [--rate R] [--post-peak M] [--force-breaks B[,B2...]]");
   while (args.next()) {
     if (args.is("--scale")) o.scale = args.number();
     else if (args.is("--steps")) o.steps = args.integer();
@@ -133,6 +155,13 @@ Options parse(int argc, char** argv) {
     }
     else if (args.is("--rate")) o.rate = args.number();
     else if (args.is("--post-peak")) o.post_peak = args.number();
+    else if (args.is("--force-breaks")) {
+      o.force_breaks.clear();
+      for (double b : args.numbers()) {
+        if (b < 1 || b != double(std::size_t(b))) args.fail("bond counts are whole numbers of at least 1");
+        o.force_breaks.push_back(std::size_t(b));
+      }
+    }
     else if (args.is("--packing-cache")) o.cache = args.text();
     else if (args.is("--seed")) o.seed = std::uint64_t(args.integer());
     else if (args.is("--vector-width")) o.vector_width = unsigned(args.integer());
@@ -182,6 +211,16 @@ int use_threads(int t) {
 #endif
 }
 
+// --force-breaks: the timed units of one bond count B in one case.
+struct ForcedSeries {
+  std::size_t count = 0;                 // B
+  std::vector<double> without, with;     // seconds per two-step unit (the k-th of each: a pair)
+  std::array<double, bdem::PhaseTimes::count> phases_without{}, phases_with{};  // (summed)
+  std::size_t primed = 0, broke = 0;     // bonds primed; of them, broken in the step primed for
+  std::size_t min_broke = ~std::size_t(0), max_broke = 0;  // per forced step
+  std::size_t other = 0;                 // other breaks in the timed units
+};
+
 // One simulation of the sample, loaded as the cyclic example is, and its timings.
 struct Case {
   int threads = 1;
@@ -196,6 +235,8 @@ struct Case {
 #if defined(BDEM_SIMULATION_HAS_PHASE_TIMES)
   bdem::PhaseTimes after_warmup;  // (the phases of the timed and settling steps are the rest)
 #endif
+  std::vector<ForcedSeries> forced;  // (--force-breaks: one per B)
+  std::unique_ptr<bench::ForcedBreaks<bdem::ConcreteSimulation>> picker;
 };
 
 // The model: the built-in defaults or --config's, with --gamma and --crack-faces.
@@ -326,6 +367,107 @@ void report(const Options& o, const bdem::Packing<double>& packing, Case& c) {
 #endif
 }
 
+// --force-breaks: one two-step unit of case c, with series f's B bonds
+// primed (untimed) to break in its first step or none.
+void forced_unit(Case& c, ForcedSeries& f, bool with) {
+  auto& sim = *c.sim;
+  std::vector<bdem::Index> ids;
+  if (with) ids = c.picker->prime(sim, f.count, c.threads);
+  const auto& B = std::as_const(sim).bonds();
+  const std::size_t before = B.broken.size();
+  const std::uint64_t step0 = sim.step_count();
+  const bdem::PhaseTimes p0 = sim.phase_times();
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run(2);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const bdem::PhaseTimes& p1 = sim.phase_times();
+  auto& phases = with ? f.phases_with : f.phases_without;
+  for (std::size_t k = 0; k < phases.size(); ++k) phases[k] += p1.seconds[k] - p0.seconds[k];
+  (with ? f.with : f.without).push_back(seconds);
+  const std::unordered_set<bdem::Index> primed(ids.begin(), ids.end());
+  std::size_t broke = 0;
+  for (std::size_t k = before; k < B.broken.size(); ++k)
+    if (B.broken[k].step == step0 && primed.count(B.broken[k].id)) ++broke;
+  f.other += B.broken.size() - before - broke;
+  if (!with) return;
+  f.primed += ids.size();
+  f.broke += broke;
+  f.min_broke = std::min(f.min_broke, broke);
+  f.max_broke = std::max(f.max_broke, broke);
+}
+
+// --force-breaks: the timed units of every case (after the warm-up), then
+// the report. Returns the exit status: 3 when a primed bond did not break
+// in the step it was primed for.
+int forced_run(const Options& o, std::vector<Case>& cases) {
+  for (Case& c : cases) {
+    c.picker = std::make_unique<bench::ForcedBreaks<bdem::ConcreteSimulation>>(o.seed * 7919 + 17);
+    for (std::size_t b : o.force_breaks) {
+      c.forced.emplace_back();
+      c.forced.back().count = b;
+    }
+  }
+  for (long r = 0; r < o.repeat; ++r)
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      Case& c = cases[r % 2 ? cases.size() - 1 - k : k];
+      use_threads(c.threads);
+      if (cases.size() > 1) settle(c, 2 * o.steps);
+      for (std::size_t q = 0; q < c.forced.size(); ++q) {
+        ForcedSeries& f = c.forced[r % 2 ? c.forced.size() - 1 - q : q];
+        for (long u = 0; u < o.steps; ++u) {
+          const bool with_first = (u + r) % 2 == 1;
+          forced_unit(c, f, with_first);
+          forced_unit(c, f, !with_first);
+        }
+      }
+    }
+  int status = 0;
+  const bool faces = model_of(o).mortar.crack_faces;
+  for (Case& c : cases) {
+    const auto& sim = *c.sim;
+    const auto& B = sim.bonds();
+    std::string scheme = o.scheme;
+    if (o.scheme == "automatic" && c.threads > 1)
+      scheme += sim.team_scheme_chosen() == bdem::ForceScheme::owned    ? " (chose owned)"
+                : sim.team_scheme_chosen() == bdem::ForceScheme::gather ? " (chose gather)"
+                                                                        : " (trial running)";
+    std::printf("# forced breaks: threads %d, scheme %s, crack faces %s; after the run: particles %zu, "
+                "bond rows %zu, broken bonds %zu (crack faces %zu), contacts %zu\n",
+                c.threads, scheme.c_str(), faces ? "on" : "off", sim.particles().size(), B.size(),
+                B.broken.size(), B.crack_faces(), sim.active_contacts());
+    for (const ForcedSeries& f : c.forced) {
+      const double a = median_of(f.without) / 2, w = median_of(f.with) - a;
+      std::vector<double> ratio;
+      for (std::size_t k = 0; k < f.with.size(); ++k) ratio.push_back(2 * f.with[k] / f.without[k] - 1);
+      const double units = double(f.with.size());
+      std::printf("# B %zu: %zu primed in %zu forced steps, broken in the step primed for: %zu of %zu "
+                  "(per step min %zu, max %zu); other breaks in the timed units: %zu\n",
+                  f.count, f.primed, f.with.size(), f.broke, f.primed, f.min_broke, f.max_broke, f.other);
+      if (o.phases) {
+        for (int with = 0; with < 2; ++with) {
+          const auto& p = with ? f.phases_with : f.phases_without;
+          std::printf("# B %zu: phases per two-step unit %s (us):", f.count, with ? "with" : "without");
+          for (std::size_t k = 0; k < p.size(); ++k)
+            std::printf(" %s %.1f", sim.phase_times().names[k], 1e6 * p[k] / units);
+          std::printf("\n");
+        }
+      }
+      std::printf("forced_breaks %zu particles %zu bonds %zu crack_faces %s threads %d "
+                  "us_per_step_without %.2f us_per_step_with %.2f ratio %.4f median_pair_ratio %.4f "
+                  "min_pair_ratio %.4f max_pair_ratio %.4f breakage_us_per_forced_step %.2f "
+                  "breakage_us_per_step_without %.2f pairs %zu\n",
+                  f.count, sim.particles().size(), B.size(), faces ? "on" : "off", c.threads, a * 1e6,
+                  w * 1e6, w / a, median_of(ratio), *std::min_element(ratio.begin(), ratio.end()),
+                  *std::max_element(ratio.begin(), ratio.end()),
+                  1e6 * f.phases_with[bdem::PhaseTimes::breakage] / units,
+                  1e6 * f.phases_without[bdem::PhaseTimes::breakage] / (2 * units), f.with.size());
+      if (f.broke != f.primed) status = 3;
+    }
+  }
+  if (status) std::fprintf(stderr, "error: primed bonds that did not break in the step primed for\n");
+  return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
@@ -382,6 +524,7 @@ int main(int argc, char** argv) try {
     c.after_warmup = c.sim->phase_times();
 #endif
   }
+  if (!o.force_breaks.empty()) return forced_run(o, cases);
   for (long r = 0; r < o.repeat; ++r)
     for (std::size_t k = 0; k < cases.size(); ++k) {
       Case& c = cases[r % 2 ? cases.size() - 1 - k : k];
