@@ -62,7 +62,8 @@
 //                  less a step without), their ratio, the median of the
 //                  pairs' ratios (2 with / without - 1), the primed bonds
 //                  that broke in the step they were primed for (else exit 3),
-//                  and with --phases the phases of both kinds of unit. Both
+//                  and with --phases the phases of both kinds of unit and
+//                  the median and mean breakage phase of a unit with. Both
 //                  kinds step the same sample in turn: the crack faces and
 //                  contacts the breaks leave weigh on both.
 #include "bench_options.hpp"
@@ -216,6 +217,7 @@ struct ForcedSeries {
   std::size_t count = 0;                 // B
   std::vector<double> without, with;     // seconds per two-step unit (the k-th of each: a pair)
   std::array<double, bdem::PhaseTimes::count> phases_without{}, phases_with{};  // (summed)
+  std::vector<double> breakage_with;     // seconds of the breakage phase per unit with
   std::size_t primed = 0, broke = 0;     // bonds primed; of them, broken in the step primed for
   std::size_t min_broke = ~std::size_t(0), max_broke = 0;  // per forced step
   std::size_t other = 0;                 // other breaks in the timed units
@@ -383,6 +385,8 @@ void forced_unit(Case& c, ForcedSeries& f, bool with) {
   const bdem::PhaseTimes& p1 = sim.phase_times();
   auto& phases = with ? f.phases_with : f.phases_without;
   for (std::size_t k = 0; k < phases.size(); ++k) phases[k] += p1.seconds[k] - p0.seconds[k];
+  if (with)
+    f.breakage_with.push_back(p1.seconds[bdem::PhaseTimes::breakage] - p0.seconds[bdem::PhaseTimes::breakage]);
   (with ? f.with : f.without).push_back(seconds);
   const std::unordered_set<bdem::Index> primed(ids.begin(), ids.end());
   std::size_t broke = 0;
@@ -455,11 +459,11 @@ int forced_run(const Options& o, std::vector<Case>& cases) {
       std::printf("forced_breaks %zu particles %zu bonds %zu crack_faces %s threads %d "
                   "us_per_step_without %.2f us_per_step_with %.2f ratio %.4f median_pair_ratio %.4f "
                   "min_pair_ratio %.4f max_pair_ratio %.4f breakage_us_per_forced_step %.2f "
-                  "breakage_us_per_step_without %.2f pairs %zu\n",
+                  "mean_breakage_us_per_forced_step %.2f breakage_us_per_step_without %.2f pairs %zu\n",
                   f.count, sim.particles().size(), B.size(), faces ? "on" : "off", c.threads, a * 1e6,
                   w * 1e6, w / a, median_of(ratio), *std::min_element(ratio.begin(), ratio.end()),
                   *std::max_element(ratio.begin(), ratio.end()),
-                  1e6 * f.phases_with[bdem::PhaseTimes::breakage] / units,
+                  1e6 * median_of(f.breakage_with), 1e6 * f.phases_with[bdem::PhaseTimes::breakage] / units,
                   1e6 * f.phases_without[bdem::PhaseTimes::breakage] / (2 * units), f.with.size());
       if (f.broke != f.primed) status = 3;
     }
