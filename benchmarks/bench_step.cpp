@@ -404,6 +404,7 @@ void forced_unit(Case& c, ForcedSeries& f, bool with) {
 // the report. Returns the exit status: 3 when a primed bond did not break
 // in the step it was primed for.
 int forced_run(const Options& o, std::vector<Case>& cases) {
+  if (o.steps < 1 || o.repeat < 1) throw bdem::Error("--force-breaks: --steps and --repeat must be at least 1");
   for (Case& c : cases) {
     c.picker = std::make_unique<bench::ForcedBreaks<bdem::ConcreteSimulation>>(o.seed * 7919 + 17);
     for (std::size_t b : o.force_breaks) {
