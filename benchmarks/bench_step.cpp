@@ -168,6 +168,8 @@ Options parse(int argc, char** argv) {
     else if (args.is("--vector-width")) o.vector_width = unsigned(args.integer());
     else args.unknown();
   }
+  if (!o.force_breaks.empty() && (o.steps < 1 || o.repeat < 1))
+    throw bdem::Error("--force-breaks: --steps and --repeat must be at least 1");
   return o;
 }
 
