@@ -5,7 +5,20 @@
 
 #include <cmath>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace fixtures {
+
+// The OpenMP team size of the next parallel regions (no-op without OpenMP).
+inline void set_threads(int t) {
+#ifdef _OPENMP
+  omp_set_num_threads(t);
+#else
+  (void)t;
+#endif
+}
 
 struct ElasticModel {
   using Scalar = double;

@@ -10,6 +10,7 @@
 //    in the step its twist passes the analytic rotation;
 //  * every executor and vector width gives the same bits with moments.
 #include "check.hpp"
+#include "engine_fixtures.hpp"
 
 #include <bdem/bdem.hpp>
 #include <bdem/laws/beam_bond.hpp>
@@ -293,13 +294,7 @@ void pair_breakage() {
 // A jittered lattice cluster, spun and shaken (a few per cent of its bonds
 // break), on every executor and vector width: the same bits (the moments
 // go through each delivery of the pass).
-void set_threads(int t) {
-#ifdef _OPENMP
-  omp_set_num_threads(t);
-#else
-  (void)t;
-#endif
-}
+using fixtures::set_threads;
 
 ParticleStore<double> run_cluster(int threads, ForceScheme scheme, unsigned width) {
   set_threads(threads);

@@ -5,6 +5,7 @@
 // avoid them (if the owned pass's routes change, this test says so).
 #include "../benchmarks/forced_breaks.hpp"
 #include "check.hpp"
+#include "engine_fixtures.hpp"
 
 #include <bdem/concrete.hpp>
 #include <bdem/packing/generator.hpp>
@@ -25,13 +26,7 @@ using Law = CyclicDamageBond<double>;
 
 namespace {
 
-void set_threads(int t) {
-#ifdef _OPENMP
-  omp_set_num_threads(t);
-#else
-  (void)t;
-#endif
-}
+using fixtures::set_threads;
 
 // The law alone: after exhaust_shear_cohesion, the next evaluation breaks
 // the bond in shear (a crack face when the law keeps them), whatever the

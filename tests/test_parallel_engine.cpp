@@ -16,6 +16,7 @@
 //    but round-off, keeps contact history, and refuses boundaries that
 //    cannot follow it.
 #include "check.hpp"
+#include "engine_fixtures.hpp"
 
 #include <bdem/concrete.hpp>
 #include <bdem/packing/generator.hpp>
@@ -36,13 +37,7 @@ using Sim = ConcreteSimulation;
 
 namespace {
 
-void set_threads(int t) {
-#ifdef _OPENMP
-  omp_set_num_threads(t);
-#else
-  (void)t;
-#endif
-}
+using fixtures::set_threads;
 
 const Packing<double>& sample() {
   static const Packing<double> p = [] {

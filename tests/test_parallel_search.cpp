@@ -8,6 +8,7 @@
 // built at some positions contains every overlapping pair once no
 // particle has moved more than half the skin.
 #include "check.hpp"
+#include "engine_fixtures.hpp"
 
 #include <bdem/concrete.hpp>
 #include <bdem/packing/generator.hpp>
@@ -27,13 +28,7 @@ using namespace bdem;
 
 namespace {
 
-void set_threads(int t) {
-#ifdef _OPENMP
-  omp_set_num_threads(t);
-#else
-  (void)t;
-#endif
-}
+using fixtures::set_threads;
 
 Packing<double> packing(double diameter, double height, std::uint64_t seed) {
   auto s = default_packing_settings<double>();
