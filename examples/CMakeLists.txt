@@ -37,5 +37,10 @@ if(BDEM_BUILD_TESTS AND nlohmann_json_FOUND)
   # 1: did not converge in one run (the tiny sample is far from the targets).
   bdem_smoke_test(example_calibrate 0,1
     "cal/calibrated.json>\"protocol\"|cal/calibration_report.json>\"best_run\"|cal/run1_curve.csv>step,time|cal/tension_curve.csv>step,time"
-    $<TARGET_FILE:calibrate> --config ${smoke}/monotonic_tiny.json --out cal --max-runs 1 --threads 1)
+    $<TARGET_FILE:calibrate> --config ${smoke}/monotonic_tiny.json --out cal --max-runs 1 --threads 1
+    --tension-rate 4 --fracture-strain 1e-3)
+  bdem_smoke_test(example_calibrate_tension 0,1
+    "calt/calibration_report.json>\"tensile_strength_t\"|calt/run1_tension_curve.csv>step,time|calt/tension_curve.csv>step,time"
+    $<TARGET_FILE:calibrate> --config ${smoke}/monotonic_tiny.json --out calt --max-runs 1 --threads 1
+    --fit-tension --tension-rate 4 --tension-strain 5e-4 --fracture-strain 1e-3)
 endif()

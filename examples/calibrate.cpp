@@ -1,11 +1,13 @@
-// Calibrates the concrete model on monotonic compression only (MODEL.md 6):
-// E, f_c and eps_c by the exact stress and strain scalings, the shape ratio
-// f_c / (E eps_c) by the bonds' compressive strength; then writes a parameter file
+// Calibrates the concrete model on monotonic compression and direct tension
+// only (MODEL.md 6): E, f_c and eps_c by the exact stress and strain
+// scalings; nu, the shape ratio f_c / (E eps_c), the branch and f_t by
+// factors on the bonds (calibration.hpp); then writes a parameter file
 // for cyclic_compression and an honest report (every number in it is
 // recomputed from the runs' own curves, which are kept).
 //
 //   calibrate --config examples/configs/monotonic_default.json --out out/calibration
 //             [--E 30e9 --nu 0.2 --f_c 40e6 --eps_c 0.0022] [--max-runs 6] [--threads N]
+//             [--fit-branch] [--fit-tension] [--tension-rate 1] [--tension-strain 1e-3]
 //
 // How to calibrate with the library: bdem::calibrate (calibrate/calibration.hpp)
 // drives the search and calls back for each monotonic run, which is a
@@ -38,6 +40,7 @@ void write_curve(const std::filesystem::path& path, const bdem::ConcreteCompress
   for (const auto& r : rows) w.row(std::span<const double>(bdem::curve_values(r)));
 }
 std::string run_curve(std::size_t k) { return "run" + std::to_string(k) + "_curve.csv"; }
+std::string tension_curve(std::size_t k) { return "run" + std::to_string(k) + "_tension_curve.csv"; }
 
 int run(int argc, char** argv) {
   // 1. The targets and the start parameters; each run goes past 3 eps_c
@@ -56,13 +59,17 @@ int run(int argc, char** argv) {
   // 2. The sample, the same for every run.
   const auto packing = bdem::load_packing(cfg, true);
 
-  // 3. Calibrate: each trial is a monotonic compression test.
+  // 3. Calibrate: each trial is a monotonic compression test (and, with
+  //    --fit-tension, a direct tension test between glued platens).
   bdem::CalibrationSettings settings;
   settings.targets = opt.targets;
   settings.tolerance = opt.tolerance;
   settings.max_runs = opt.max_runs;
   settings.fit_branch = opt.fit_branch;
-  std::size_t index = 0;
+  settings.fit_tension = opt.fit_tension;
+  bdem::CompressionRunConfig pull = cfg;
+  pull.run.strain_rate = opt.tension_rate;
+  std::size_t index = 0, pulled = 0;
   auto run_monotonic = [&](const bdem::ConcreteParameters& p) {
     auto test = bdem::make_concrete_test(packing, p, cfg.protocol, cfg.run);
     std::printf("run %zu: E_b(MM) %.4g GPa, sigma_t(MM) %.4g MPa, tension softening %.3g\n", ++index,
@@ -72,22 +79,26 @@ int run(int argc, char** argv) {
     write_curve(out / run_curve(index), test, rows);
     return rows;
   };
+  auto run_tension = [&](const bdem::ConcreteParameters& p, double strain, const std::string& file) {
+    std::printf("direct tension (to a tensile strain of %.3g at %.3g /s):\n", strain, opt.tension_rate);
+    pull.protocol = bdem::Protocol::direct_tension(strain);
+    auto test = bdem::make_concrete_test(packing, p, pull.protocol, pull.run);
+    const auto rows = bdem::run_protocol_with_progress(test, pull.run.output_every, {}, {}, &bdem::stop_requested);
+    if (bdem::stop_requested) throw bdem::Error("calibration interrupted");
+    write_curve(out / file, test, rows);
+    return bdem::tension_response(rows, pull.protocol, test.rig->height0());
+  };
   bdem::stop_on_signals();
-  const auto report = bdem::calibrate(cfg.model, settings, run_monotonic, bdem::print_calibration_run);
+  const auto report = bdem::calibrate(
+      cfg.model, settings, run_monotonic, bdem::print_calibration_run,
+      [&](const bdem::ConcreteParameters& p) { return run_tension(p, opt.tension_strain, tension_curve(++pulled)); });
   const auto& best = report.result();
 
-  // 4. Direct tension of the calibrated parameters (glued platens): f_t
-  //    and G_F against fib Model Code 2010, a check that the report states,
-  //    not a fit (the start file holds the tensile parameters).
-  bdem::CompressionRunConfig pull = cfg;
-  pull.protocol = bdem::Protocol::direct_tension(5e-3);
-  std::printf("direct tension of the calibrated parameters (to a tensile strain of 5e-3):\n");
-  auto tension_test = bdem::make_concrete_test(packing, best.params, pull.protocol, pull.run);
-  const auto tension_rows = bdem::run_protocol_with_progress(tension_test, pull.run.output_every, {}, {},
-                                                             &bdem::stop_requested);
-  write_curve(out / "tension_curve.csv", tension_test, tension_rows);
-  const auto tension = bdem::tension_response(tension_rows, pull.protocol, tension_test.rig->height0());
+  // 4. The direct tension of the calibrated parameters through the
+  //    softening branch, f_t and G_F against fib Model Code 2010.
   const auto fib = bdem::fib2010_tension_targets(opt.targets.f_c);
+  const std::string final_tension = "tension_curve.csv";
+  const auto tension = run_tension(best.params, opt.fracture_strain, final_tension);
 
   // 5. The calibrated parameter file (the cyclic test with these
   //    parameters) and the report.
@@ -98,7 +109,8 @@ int run(int argc, char** argv) {
   std::ofstream(out / "calibrated.json")
       << bdem::compression_config_json(calibrated, true, multiples, 0.5e6, 0).dump(2) << '\n';
   std::ofstream(out / "calibration_report.json")
-      << bdem::calibration_report_json(report, opt.targets, tension, fib, "tension_curve.csv", run_curve).dump(2)
+      << bdem::calibration_report_json(report, opt.targets, tension, fib, final_tension, run_curve,
+                                                 tension_curve).dump(2)
       << '\n';
   bdem::print_calibration_summary(report, opt.targets, tension, fib, out);
   return report.converged ? 0 : 1;

@@ -19,11 +19,15 @@ using namespace bdem;
 // Popovics curve with these E, f_c, eps_c to 4 eps_c, or past the peak
 // sigma = f_c b^((x - 1)^2), x = eps / eps_c, when a branch ratio b > 0 is
 // given (sigma(2 eps_c) = b f_c).
-std::vector<CurveRow> closed_form_rows(const ConcreteParameters& p, double b = 0) {
+// With a tension coupling R0 > 0, a bond strength ratio R = sigma_t /
+// cohesion away from R0 also moves f_c (x (R/R0)^0.35) and nu (-0.14 ln
+// (R/R0)), as a lower sigma_t does in the model.
+std::vector<CurveRow> closed_form_rows(const ConcreteParameters& p, double b = 0, double R0 = 0) {
   const double a = p.mortar.alpha;
-  const double E = p.mortar.E_b * (1 + a) / 2, f_c = 0.5 * p.mortar.sigma_c;
+  const double rr = R0 > 0 ? p.mortar.sigma_t / p.mortar.cohesion / R0 : 1.0;
+  const double E = p.mortar.E_b * (1 + a) / 2, f_c = 0.5 * p.mortar.sigma_c * std::pow(rr, 0.35);
   const double eps_c = f_c / (0.6 * E) * std::pow(p.mortar.sigma_c / p.mortar.sigma_t / 4, -0.3);
-  const double nu = 0.16 - 0.04 * std::log(a / 0.3);
+  const double nu = 0.16 - 0.04 * std::log(a / 0.3) - 0.14 * std::log(rr);
   std::vector<CurveRow> rows;
   for (int k = 0; k <= 800; ++k) {
     CurveRow r;
@@ -123,6 +127,66 @@ void branch_fit() {
   CHECK(plain.result().error_2 < -0.3);
 }
 
+// The tension fit on the closed-form response with the coupling R0: f_t
+// = 0.085 f_c (R/R0)^0.2 (weak: f_c falls with sigma_t too), G_F = 0.024 m
+// f_t eps_c. From f_t / f_c 12 % above fib Model Code 2010's (R = R0),
+// with nu on target, the fit must bring f_t within 15 % while holding nu
+// within 0.02 (a lower sigma_t raises nu, so alpha must rise) and E, f_c,
+// eps_c within 5 %; the runs' tension responses are the callback's own.
+void tension_fit() {
+  ConcreteParameters start = fixtures::small_sample_concrete();
+  const double R0 = start.mortar.sigma_t / start.mortar.cohesion;
+  // alpha with nu = 0.2 at R = R0: 0.16 - 0.04 ln(a / 0.3) = 0.2.
+  start.mortar.alpha = start.itz.alpha = 0.3 * std::exp(-1.0);
+  auto tension = [R0](const ConcreteParameters& p) {
+    const auto m = monotonic_response(closed_form_rows(p, 0, R0));
+    TensionResponse r;
+    r.f_t = 0.085 * m.f_c * std::pow(p.mortar.sigma_t / p.mortar.cohesion / R0, 0.2);
+    r.G_F = 0.024 * r.f_t * m.eps_c;
+    r.softened = true;
+    return r;
+  };
+  std::vector<double> pulled;  // f_t of each tension run, in order
+  auto counted = [&](const ConcreteParameters& p) {
+    pulled.push_back(tension(p).f_t);
+    return tension(p);
+  };
+  CalibrationSettings settings = reference_settings();
+  settings.fit_tension = true;
+  auto response = [R0](const ConcreteParameters& p) { return closed_form_rows(p, 0, R0); };
+  const auto report = calibrate(start, settings, response, [](const CalibrationRun& r) {
+    std::printf("  model run: E %+.2f %%, f_c %+.2f %%, eps_c %+.2f %%, nu %+.4f, f_t %+.2f %% (alpha %.3g, q %.3g, "
+                "t %.3g)\n",
+                100 * r.error_E, 100 * r.error_f_c, 100 * r.error_eps_c, r.error_nu, 100 * r.error_f_t,
+                r.params.mortar.alpha, r.q, r.t);
+  }, counted);
+  // The start is off in tension: f_t / f_c 12 % above the target's.
+  const auto& first = report.runs.front();
+  CHECK(first.tension.f_t / first.response.f_c > 1.1 * fib2010_tension_targets(40e6).f_t / 40e6);
+  CHECK(report.converged);
+  const auto& best = report.result();
+  CHECK(std::abs(best.error_f_t) <= 0.15);
+  CHECK(std::abs(best.error_nu) <= 0.02);
+  CHECK(std::abs(best.error_E) <= 0.05 && std::abs(best.error_f_c) <= 0.05 &&
+        std::abs(best.error_eps_c) <= 0.05);
+  CHECK(best.t < 0.9);                                  // sigma_t fell against sigma_c
+  CHECK(best.params.mortar.alpha > start.mortar.alpha);  // and alpha rose to hold nu
+  CHECK_REL(best.params.itz.sigma_t / best.params.mortar.sigma_t, start.itz.sigma_t / start.mortar.sigma_t, 1e-12);
+  CHECK(pulled.size() == report.runs.size());
+  for (std::size_t k = 0; k < report.runs.size() && k < pulled.size(); ++k) {
+    CHECK(report.runs[k].tension.f_t == pulled[k]);
+    CHECK_NEAR(report.runs[k].error_f_t, pulled[k] / fib2010_tension_targets(40e6).f_t - 1, 1e-15);
+  }
+  // Without the tension fit no tension runs and t stays 1; the fit without
+  // a tension test is refused.
+  settings.fit_tension = false;
+  pulled.clear();
+  const auto plain = calibrate(start, settings, response, {}, counted);
+  CHECK(pulled.empty() && plain.result().t == 1 && std::isnan(plain.result().error_f_t));
+  settings.fit_tension = true;
+  CHECK_THROWS_WITH(calibrate(start, settings, response), "run_tension");
+}
+
 int main() {
   const auto packing = fixtures::small_concrete_packing(0.02, 0.04, 4e-3, 6e-3, 0.55);
   std::printf("sample: %zu particles\n", packing.size());
@@ -185,5 +249,6 @@ int main() {
   CHECK_REL(rerun.f_c, best.response.f_c, 1e-9);
   poisson_fit();
   branch_fit();
+  tension_fit();
   return check::report("calibration");
 }

@@ -1,27 +1,32 @@
 #pragma once
-// Calibration on monotonic compression only (MODEL.md 6): few full runs,
-// thanks to the exact scalings of calibrate/scaling.hpp.
-//   1. Run the start parameters; measure E, f_c, eps_c, the branch.
+// Calibration on monotonic compression and direct tension only (MODEL.md
+// 6): few full runs, thanks to the exact scalings of calibrate/scaling.hpp.
+//   1. Run the start parameters; measure E, nu, f_c, eps_c, the branch
+//      (and, with fit_tension, f_t and G_F of a direct tension test).
 //   2. Stress scaling k = E_target / E and strain scaling s = eps_c_target /
-//      eps_c put E and eps_c on target at once. What scaling cannot change
-//      is the shape ratio f_c / (E eps_c); a shape parameter q (default:
-//      the bonds' compressive strength factor) is fitted to it by a secant
-//      iteration on log q, each trial followed by the scalings.
-//   3. Poisson's ratio (fit_nu), before the shape: while nu is out of its
-//      tolerance, a run changes only the bonds' alpha = G_b/E_b (a secant on
-//      log alpha: nu falls as alpha grows) and the scalings.
-//   4. The branch (fit_branch): the stress at 2 eps_c relative to f_c is
-//      invariant under both scalings, so a second shape parameter, the
-//      crushing ductility d (scale_crushing_ductility), is fitted to it by
-//      its own secant on log d in the same runs as q (each parameter moves
-//      mainly its own ratio; the secants take what remains).
-//   5. Stop when E, f_c, eps_c (and nu, and the branch at 2 eps_c) are
-//      within their tolerances (and report the descending branch at 1.5,
-//      2, 2.5 and 3 eps_c against the target curve), or after max_runs.
-// The run itself is a callback (a monotonic compression of the sample),
-// so the same loop calibrates any packing and any rig settings.
+//      eps_c put E and eps_c on target at once. What they cannot change are
+//      the ratios they leave invariant, each fitted by a factor on a group
+//      of bond parameters (relative to the start, in logarithms):
+//        nu                          <- alpha = G_b/E_b       (fit_nu)
+//        shape f_c / (E eps_c)       <- q, the shape parameter (always)
+//        branch sigma(2 eps_c) / f_c <- d, crushing ductility  (fit_branch)
+//        f_t / f_c                   <- t, bond sigma_t        (fit_tension)
+//      G_F / (f_t eps_c), a length, is checked, not fitted: the bonds'
+//      tension softening hardly moves it (scaling.hpp), so with f_t on
+//      target G_F follows.
+//   3. The factors move together, by a quasi-Newton step (broyden.hpp)
+//      from a Jacobian of measured sensitivities (scaling.hpp): a factor
+//      moves the other ratios too (a lower sigma_t raises nu), and each run
+//      teaches the search how much. A step is shortened so that no factor
+//      changes by more than e^max_log_step (alpha: e^max_log_alpha_step).
+//   4. Stop when E, f_c, eps_c (and nu, the branch at 2 eps_c, f_t and G_F)
+//      are within their tolerances, or after max_runs.
+// The runs themselves are callbacks (a monotonic compression and a direct
+// tension of the sample), so the same loop calibrates any packing and rig.
+#include <bdem/calibrate/broyden.hpp>
 #include <bdem/calibrate/scaling.hpp>
 #include <bdem/calibrate/targets.hpp>
+#include <bdem/rig/tension.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -33,7 +38,7 @@ namespace bdem {
 struct CalibrationSettings {
   MonotonicTargets targets;
   double tolerance = 0.05;          // on E, f_c, eps_c (relative)
-  double branch_tolerance = 0.10;   // on the stress at 1.5 and 2 eps_c (relative to f_c... of the target curve)
+  double branch_tolerance = 0.10;   // on the stress at 2 eps_c, relative to the target curve's
   int max_runs = 6;
   ShapeParameter shape = ShapeParameter::compressive_strength;
   double q_min = 0.05, q_max = 20;  // bounds of the shape factor
@@ -42,11 +47,18 @@ struct CalibrationSettings {
   double alpha_min = 0.01, alpha_max = 1.0;
   // Largest change of log alpha in one run: alpha also moves the strength
   // (on the 75 x 150 mm sample a first step of x 3.3 took f_c from 37 to
-  // over 60 MPa), so the Poisson secant walks rather than jumps.
+  // over 60 MPa), so the Poisson search walks rather than jumps.
   double max_log_alpha_step = 0.5;
+  double max_log_step = 0.5;        // the same bound for q, d and t
   bool fit_branch = false;          // fit the stress at 2 eps_c through the crushing ductility d
   double d_min = 0.1, d_max = 10;   // bounds of d
+  bool fit_tension = false;         // fit f_t of direct tension (t); G_F judged, not fitted
+  TensionTargets tension;           // f_t, G_F targets; zeros: fib Model Code 2010 of targets.f_c
+  double tension_tolerance = 0.15;  // on f_t (relative); G_F is reported against it
 
+  TensionTargets tension_targets() const {
+    return tension.f_t > 0 ? tension : fib2010_tension_targets(targets.f_c);
+  }
   void validate() const {
     targets.validate();
     require_positive(tolerance, "calibration tolerance");
@@ -57,7 +69,15 @@ struct CalibrationSettings {
     require(alpha_min > 0 && alpha_max > alpha_min, "calibration alpha range", alpha_max,
             "needs 0 < alpha_min < alpha_max");
     require_positive(max_log_alpha_step, "calibration max_log_alpha_step");
+    require_positive(max_log_step, "calibration max_log_step");
     require(d_min > 0 && d_max > d_min, "calibration ductility range", d_max, "needs 0 < d_min < d_max");
+    require_positive(tension_tolerance, "calibration tension_tolerance");
+    require(!(fit_tension && shape == ShapeParameter::ductility), "calibration fit_tension", 1.0,
+            "needs the compressive-strength shape parameter (the ductility one moves the tension softening)");
+    if (fit_tension) {
+      require_positive(tension_targets().f_t, "calibration tension target f_t");
+      require_positive(tension_targets().G_F, "calibration tension target G_F");
+    }
   }
 };
 
@@ -65,12 +85,15 @@ struct CalibrationRun {
   ConcreteParameters params;
   double q = 1;                     // shape factor relative to the start
   double d = 1;                     // crushing ductility factor relative to the start
+  double t = 1;                     // tensile strength factor relative to the start
   MonotonicResponse response;
-  double seconds = 0;
+  TensionResponse tension;          // NANs unless fit_tension
+  double seconds = 0;               // both tests
   // Relative errors against the targets (response / target - 1).
   double error_E = NAN, error_f_c = NAN, error_eps_c = NAN, error_1_5 = NAN, error_2 = NAN;
   double error_2_5 = NAN, error_3 = NAN;
   double error_nu = NAN;            // absolute: nu - target
+  double error_f_t = NAN, error_G_F = NAN;
 };
 
 struct CalibrationReport {
@@ -82,10 +105,13 @@ struct CalibrationReport {
 
 inline double shape_ratio(const MonotonicResponse& r) { return r.f_c / (r.E * r.eps_c); }
 // sigma(2 eps_c) / f_c, floored at 1 % (a branch that fell to nothing still
-// has a logarithm for the secant).
+// has a logarithm for the search).
 inline double branch_ratio(const MonotonicResponse& r) { return std::max(r.stress_2 / r.f_c, 0.01); }
+// The tension ratios that both scalings keep: f_t / f_c and G_F / (f_t eps_c) [m].
+inline double strength_ratio(double f_t, double f_c) { return f_t / f_c; }
+inline double fracture_length(double G_F, double f_t, double eps_c) { return G_F / (f_t * eps_c); }
 
-inline void score_run(CalibrationRun& run, const MonotonicTargets& t) {
+inline void score_run(CalibrationRun& run, const MonotonicTargets& t, const TensionTargets& tension) {
   const auto& r = run.response;
   run.error_E = r.E / t.E - 1;
   run.error_f_c = r.f_c / t.f_c - 1;
@@ -97,13 +123,16 @@ inline void score_run(CalibrationRun& run, const MonotonicTargets& t) {
   run.error_2_5 = r.stress_2_5 / t.stress(2.5 * t.eps_c) - 1;
   run.error_3 = r.stress_3 / t.stress(3.0 * t.eps_c) - 1;
   run.error_nu = r.nu - t.nu;
+  run.error_f_t = run.tension.f_t / tension.f_t - 1;
+  run.error_G_F = run.tension.G_F / tension.G_F - 1;
 }
 
 inline bool within(const CalibrationRun& r, const CalibrationSettings& s) {
   return std::abs(r.error_E) <= s.tolerance && std::abs(r.error_f_c) <= s.tolerance &&
          std::abs(r.error_eps_c) <= s.tolerance &&
          (!s.fit_nu || std::abs(r.error_nu) <= s.nu_tolerance) &&
-         (!s.fit_branch || std::abs(r.error_2) <= s.branch_tolerance);
+         (!s.fit_branch || std::abs(r.error_2) <= s.branch_tolerance) &&
+         (!s.fit_tension || std::abs(r.error_f_t) <= s.tension_tolerance);
 }
 
 // alpha = G_b/E_b of every bond x f.
@@ -114,47 +143,123 @@ inline ConcreteParameters scale_alpha(ConcreteParameters p, double f) {
   return p;
 }
 
-// `run_monotonic(params)` returns the curve rows of one monotonic test.
-inline CalibrationReport calibrate(
-    const ConcreteParameters& start, const CalibrationSettings& settings,
-    const std::function<std::vector<CurveRow>(const ConcreteParameters&)>& run_monotonic,
-    const std::function<void(const CalibrationRun&)>& on_run = {}) {
+namespace detail {
+
+// The fitted factors, in the order of the Jacobian's columns and of the
+// ratios they fit, its rows (a run fits those its settings switch on).
+
+inline std::vector<CalibrationFactor> active_factors(const CalibrationSettings& s) {
+  std::vector<CalibrationFactor> f;
+  if (s.fit_nu) f.push_back(CalibrationFactor::alpha);
+  f.push_back(CalibrationFactor::q);
+  if (s.fit_branch) f.push_back(CalibrationFactor::d);
+  if (s.fit_tension) f.push_back(CalibrationFactor::t);
+  return f;
+}
+
+// The ratio a factor fits, measured (nu itself; logarithms of the others).
+inline double fitted_ratio(CalibrationFactor f, const CalibrationRun& r) {
+  const auto& m = r.response;
+  switch (f) {
+    case CalibrationFactor::alpha: return m.nu;
+    case CalibrationFactor::q: return std::log(shape_ratio(m));
+    case CalibrationFactor::d: return std::log(branch_ratio(m));
+    case CalibrationFactor::t: return std::log(strength_ratio(r.tension.f_t, m.f_c));
+  }
+  return NAN;
+}
+inline double target_ratio(CalibrationFactor f, const MonotonicTargets& t, const TensionTargets& tension) {
+  switch (f) {
+    case CalibrationFactor::alpha: return t.nu;
+    case CalibrationFactor::q: return std::log(t.f_c / (t.E * t.eps_c));
+    case CalibrationFactor::d: return std::log(t.stress(2 * t.eps_c) / t.f_c);
+    case CalibrationFactor::t: return std::log(strength_ratio(tension.f_t, t.f_c));
+  }
+  return NAN;
+}
+
+// Applies the factor e^step to the bonds.
+inline ConcreteParameters apply_factor(ConcreteParameters p, CalibrationFactor f, double factor,
+                                       ShapeParameter shape) {
+  switch (f) {
+    case CalibrationFactor::alpha: return scale_alpha(p, factor);
+    case CalibrationFactor::q: return scale_shape(p, shape, factor);
+    case CalibrationFactor::d: return scale_crushing_ductility(p, factor);
+    case CalibrationFactor::t: return scale_tensile_strength(p, factor);
+  }
+  return p;
+}
+
+}  // namespace detail
+
+using MonotonicRun = std::function<std::vector<CurveRow>(const ConcreteParameters&)>;
+using TensionRun = std::function<TensionResponse(const ConcreteParameters&)>;
+
+// `run_monotonic(params)` returns the curve rows of one monotonic test;
+// `run_tension(params)` the response of one direct tension test (needed
+// with fit_tension only).
+inline CalibrationReport calibrate(const ConcreteParameters& start, const CalibrationSettings& settings,
+                                   const MonotonicRun& run_monotonic,
+                                   const std::function<void(const CalibrationRun&)>& on_run = {},
+                                   const TensionRun& run_tension = {}) {
   settings.validate();
   start.validate();
+  require(!settings.fit_tension || bool(run_tension), "calibration run_tension", 0.0,
+          "is needed to fit the direct tension");
   const auto& t = settings.targets;
-  const double target_shape = t.f_c / (t.E * t.eps_c);
+  const auto tension_targets = settings.tension_targets();
+  const auto factors = detail::active_factors(settings);
+  const auto n = Eigen::Index(factors.size());
+  Eigen::MatrixXd prior(n, n);
+  Eigen::VectorXd target(n), max_step(n), lo(n), hi(n), x = Eigen::VectorXd::Zero(n);
+  const double log_alpha0 = std::log(start.mortar.alpha);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) prior(i, j) = calibration_sensitivity(factors[i], factors[j], settings.shape);
+    target(i) = detail::target_ratio(factors[i], t, tension_targets);
+    const bool alpha = factors[i] == CalibrationFactor::alpha;
+    max_step(i) = alpha ? settings.max_log_alpha_step : settings.max_log_step;
+    switch (factors[i]) {
+      case CalibrationFactor::alpha:
+        lo(i) = std::log(settings.alpha_min) - log_alpha0;
+        hi(i) = std::log(settings.alpha_max) - log_alpha0;
+        break;
+      case CalibrationFactor::q: lo(i) = std::log(settings.q_min); hi(i) = std::log(settings.q_max); break;
+      case CalibrationFactor::d: lo(i) = std::log(settings.d_min); hi(i) = std::log(settings.d_max); break;
+      default: lo(i) = -std::log(20.0); hi(i) = std::log(20.0);
+    }
+  }
+  BroydenSearch search(prior);
+  auto factor_of = [&](CalibrationFactor f) {
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (factors[i] == f) return std::exp(x(i));
+    return 1.0;
+  };
   CalibrationReport report;
-  double q = 1;  // shape factor relative to the start
-  double d = 1;  // crushing ductility factor relative to the start
-  const double target_branch = t.stress(2 * t.eps_c) / t.f_c;
-  std::vector<std::pair<double, double>> branch_history;  // (log d, log branch ratio)
-  // (log q, log shape) of earlier runs for the secant.
-  std::vector<std::pair<double, double>> shape_history;
-  // (log alpha, nu) of earlier runs for the Poisson secant; the first step
-  // from d nu / d log alpha measured on the default sample (docs/RESULTS.md).
-  std::vector<std::pair<double, double>> nu_history;
-  constexpr double nu_sensitivity = -0.04;
   ConcreteParameters params = start;
   for (int k = 0; k < settings.max_runs; ++k) {
     CalibrationRun run;
     run.params = params;
-    run.q = q;
-    run.d = d;
+    run.q = factor_of(CalibrationFactor::q);
+    run.d = factor_of(CalibrationFactor::d);
+    run.t = factor_of(CalibrationFactor::t);
     const auto t0 = std::chrono::steady_clock::now();
     const auto rows = run_monotonic(params);
+    if (settings.fit_tension) run.tension = run_tension(params);
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     run.response = monotonic_response(rows);
-    score_run(run, t);
+    score_run(run, t, tension_targets);
     report.runs.push_back(run);
     if (on_run) on_run(run);
     const auto& r = run.response;
     if (!(std::isfinite(r.E) && r.E > 0 && std::isfinite(r.f_c) && r.eps_c > 0))
       throw Error(detail::concat("calibration run ", k + 1,
                                  ": no usable monotonic response (E, f_c or eps_c missing)"));
-    auto err = [&](const CalibrationRun& x) {
-      return std::abs(x.error_E) + std::abs(x.error_f_c) + std::abs(x.error_eps_c) +
-             (settings.fit_nu ? std::abs(x.error_nu) / t.nu : 0.0) +
-             (settings.fit_branch && std::isfinite(x.error_2) ? std::abs(x.error_2) : 0.0);
+    auto err = [&](const CalibrationRun& z) {
+      auto finite = [](double e) { return std::isfinite(e) ? std::abs(e) : 1.0; };
+      return std::abs(z.error_E) + std::abs(z.error_f_c) + std::abs(z.error_eps_c) +
+             (settings.fit_nu ? finite(z.error_nu) / t.nu : 0.0) +
+             (settings.fit_branch ? finite(z.error_2) : 0.0) +
+             (settings.fit_tension ? finite(z.error_f_t) : 0.0);
     };
     if (err(run) < err(report.runs[report.best])) report.best = report.runs.size() - 1;
     if (within(run, settings)) {
@@ -162,67 +267,23 @@ inline CalibrationReport calibrate(
       report.converged = true;
       break;
     }
-    const double k_stress = t.E / r.E, s_strain = t.eps_c / r.eps_c;
-    // Poisson first (alpha only, a secant on log alpha; alpha also softens
-    // E, which the scalings take back), then the shape with alpha fixed:
-    // a shape secant across runs of different alpha would mix the two.
-    if (settings.fit_nu && std::isfinite(r.nu) && std::abs(run.error_nu) > settings.nu_tolerance) {
-      const double log_alpha = std::log(params.mortar.alpha);
-      nu_history.push_back({log_alpha, r.nu});
-      double slope = nu_sensitivity;
-      const std::size_t n = nu_history.size();
-      if (n >= 2 && nu_history[n - 1].first != nu_history[n - 2].first) {
-        const double s = (nu_history[n - 1].second - nu_history[n - 2].second) /
-                         (nu_history[n - 1].first - nu_history[n - 2].first);
-        if (s < 0.1 * nu_sensitivity) slope = s;  // (keep the known direction)
-      }
-      const double step = std::clamp((t.nu - r.nu) / slope, -settings.max_log_alpha_step,
-                                     settings.max_log_alpha_step);
-      const double next =
-          std::clamp(log_alpha + step, std::log(settings.alpha_min), std::log(settings.alpha_max));
-      params = scale_concrete(scale_alpha(params, std::exp(next - log_alpha)), k_stress, s_strain);
-      shape_history.clear();
-      branch_history.clear();
-      continue;
+    // The ratios now; a ratio this run could not measure (no branch at 2
+    // eps_c, a nu or tension missing) is taken as on target, its factor
+    // moved only through the others.
+    Eigen::VectorXd y(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      y(i) = detail::fitted_ratio(factors[i], run);
+      if (!std::isfinite(y(i))) y(i) = target(i);
     }
-    // Shape: secant on log q once two values of q were run, else a first
-    // step from the expected sensitivity.
-    shape_history.push_back({std::log(q), std::log(shape_ratio(r))});
-    const double miss = std::log(target_shape) - std::log(shape_ratio(r));
-    double log_q = std::log(q);
-    if (std::abs(miss) > 0.5 * settings.tolerance) {
-      const double expected = shape_sensitivity(settings.shape);
-      double slope = expected;
-      const std::size_t n = shape_history.size();
-      if (n >= 2 && shape_history[n - 1].first != shape_history[n - 2].first) {
-        slope = (shape_history[n - 1].second - shape_history[n - 2].second) /
-                (shape_history[n - 1].first - shape_history[n - 2].first);
-        if (!(slope * expected > 0.02 * expected * expected)) slope = expected;  // keep the known direction
-      }
-      log_q = std::clamp(log_q + miss / slope, std::log(settings.q_min), std::log(settings.q_max));
-    }
-    // Branch: the same secant on log d (its history restarts with alpha).
-    double log_d = std::log(d);
-    if (settings.fit_branch && std::isfinite(r.stress_2) &&
-        std::abs(run.error_2) > 0.5 * settings.branch_tolerance) {
-      branch_history.push_back({log_d, std::log(branch_ratio(r))});
-      double slope = crushing_ductility_sensitivity;
-      const std::size_t n = branch_history.size();
-      if (n >= 2 && branch_history[n - 1].first != branch_history[n - 2].first) {
-        const double s = (branch_history[n - 1].second - branch_history[n - 2].second) /
-                         (branch_history[n - 1].first - branch_history[n - 2].first);
-        if (s > 0.1 * crushing_ductility_sensitivity) slope = s;  // (keep the known direction)
-      }
-      log_d = std::clamp(log_d + (std::log(target_branch) - std::log(branch_ratio(r))) / slope,
-                         std::log(settings.d_min), std::log(settings.d_max));
-    }
-    // New shape factors, then the exact scalings measured on this run (they
-    // leave the shape unchanged; the next run measures what q and d did).
-    params = scale_concrete(scale_crushing_ductility(scale_shape(params, settings.shape, std::exp(log_q) / q),
-                                                     std::exp(log_d) / d),
-                            k_stress, s_strain);
-    q = std::exp(log_q);
-    d = std::exp(log_d);
+    search.observe(x, y);
+    Eigen::VectorXd next = x + search.step(target, max_step);
+    next = next.cwiseMax(lo).cwiseMin(hi);
+    // The new factors, then the exact scalings measured on this run (they
+    // keep every ratio; the next run measures what the factors did).
+    for (Eigen::Index i = 0; i < n; ++i)
+      params = detail::apply_factor(params, factors[i], std::exp(next(i) - x(i)), settings.shape);
+    params = scale_concrete(params, t.E / r.E, t.eps_c / r.eps_c);
+    x = next;
   }
   return report;
 }

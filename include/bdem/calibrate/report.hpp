@@ -1,7 +1,7 @@
 #pragma once
 // What the calibrate driver reports (docs/RESULTS.md, "Calibration"): a
-// line per run, the direct tension targets of fib Model Code 2010 for the
-// target f_c (a check, not a fit), and the final table.
+// line per run (with its direct tension when the calibration fits it) and
+// the final table.
 #include <bdem/calibrate/calibration.hpp>
 #include <bdem/calibrate/targets.hpp>
 #include <bdem/rig/tension.hpp>
@@ -13,16 +13,6 @@
 
 namespace bdem {
 
-// fib Model Code 2010 for the compressive strength f_c [Pa]: f_ctm = 0.3
-// (f_c - 8 MPa)^(2/3) [MPa], G_F = 73 f_c^0.18 [N/m] (f_c in MPa).
-struct TensionTargets {
-  double f_t = 0, G_F = 0;
-};
-inline TensionTargets fib2010_tension_targets(double f_c) {
-  const double fcm = f_c / 1e6;
-  return {0.3e6 * std::pow(std::max(fcm - 8, 0.0), 2.0 / 3.0), 73 * std::pow(fcm, 0.18)};
-}
-
 // After each calibration run.
 inline void print_calibration_run(const CalibrationRun& r) {
   std::printf("  -> E %.3f GPa (%+.1f %%), f_c %.2f MPa (%+.1f %%), eps_c %.3e (%+.1f %%), "
@@ -31,6 +21,10 @@ inline void print_calibration_run(const CalibrationRun& r) {
               r.response.E / 1e9, 100 * r.error_E, r.response.f_c / 1e6, 100 * r.error_f_c, r.response.eps_c,
               100 * r.error_eps_c, r.response.nu, r.params.mortar.alpha, 100 * r.error_1_5, 100 * r.error_2,
               100 * r.error_2_5, 100 * r.error_3, r.q, r.d, r.seconds);
+  if (std::isfinite(r.tension.f_t))
+    std::printf("     direct tension: f_t %.2f MPa (%+.1f %%), G_F %.1f N/m (%+.1f %%) (t %.3g)%s\n",
+                r.tension.f_t / 1e6, 100 * r.error_f_t, r.tension.G_F, 100 * r.error_G_F, r.t,
+                r.tension.softened ? "" : ", not softened to 1 % of f_t: G_F a lower bound");
 }
 
 inline double total_seconds(const CalibrationReport& report) {

@@ -1,6 +1,6 @@
 #pragma once
 // calibration_report.json (needs nlohmann-json, as every *json* header):
-// the targets, the direct tension check, and every run with its curve's
+// the targets, the direct tension, and every run with its curve's
 // file, response, errors, parameters and time, so that each number can be
 // recomputed from the curves kept beside it.
 #include <bdem/calibrate/calibration.hpp>
@@ -8,15 +8,18 @@
 #include <bdem/io/json_config.hpp>
 #include <bdem/rig/tension.hpp>
 
+#include <cmath>
 #include <string>
 
 namespace bdem {
 
-// `curve(k)`: the file name of run k's curve (1-based); `tension_curve`: the direct tension's.
+// `curve(k)`, `tension_curve_of(k)`: the file names of run k's curves
+// (1-based); `tension_curve`: the final direct tension's (the best run's).
 template <class CurveName>
 config::Json calibration_report_json(const CalibrationReport& report, const MonotonicTargets& t,
                                      const TensionResponse& tension, const TensionTargets& fib,
-                                     const std::string& tension_curve, CurveName curve) {
+                                     const std::string& tension_curve, CurveName curve,
+                                     CurveName tension_curve_of) {
   using config::Json;
   Json j;
   j["targets"] = {{"E", t.E}, {"nu", t.nu}, {"f_c", t.f_c}, {"eps_c", t.eps_c},
@@ -39,7 +42,12 @@ config::Json calibration_report_json(const CalibrationReport& report, const Mono
                          {"error_nu", r.error_nu}, {"error_1.5", r.error_1_5}, {"error_2", r.error_2},
                          {"error_2.5", r.error_2_5}, {"error_3", r.error_3}, {"alpha", r.params.mortar.alpha},
                          {"shape_factor_q", r.q}, {"crushing_ductility_d", r.d},
-                         {"seconds", r.seconds}});
+                         {"tensile_strength_t", r.t}, {"seconds", r.seconds}});
+    if (std::isfinite(r.tension.f_t))
+      j["runs"].back()["tension"] = {{"curve", tension_curve_of(k + 1)}, {"f_t", r.tension.f_t},
+                                     {"G_F", r.tension.G_F}, {"G_F_post_peak", r.tension.G_F_post_peak},
+                                     {"softened", r.tension.softened}, {"error_f_t", r.error_f_t},
+                                     {"error_G_F", r.error_G_F}};
   }
   j["total_seconds"] = total_seconds(report);
   return j;

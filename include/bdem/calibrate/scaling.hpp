@@ -75,10 +75,24 @@ inline ConcreteParameters scale_ductility(ConcreteParameters p, double q) {
   return scale_crushing_ductility(p, q);
 }
 
+// Expected d log(f_t / f_c) / d log t: weak, as a lower sigma_t lowers f_c
+// too (x 0.8: f_t -12 %, f_c -7.5 %; runs T1, T3 of
+// docs/calibration/start_file_trials.csv).
+inline constexpr double tensile_strength_sensitivity = 0.2;
+
 // Expected d log(sigma(2 eps_c) / f_c) / d log d, the branch fit's first
 // secant step (the V2/V3 trials: x3 on both scales took the branch at 2
 // eps_c from 0.12 to 0.48 f_c, a slope near 1.3).
 inline constexpr double crushing_ductility_sensitivity = 1.0;
+
+// Tensile strength factor t: sigma_t of every bond x t (the direct
+// tension's f_t / f_c, which both scalings keep).
+inline ConcreteParameters scale_tensile_strength(ConcreteParameters p, double t) {
+  require_positive(t, "tensile strength factor t");
+  p.mortar.sigma_t *= t;
+  p.itz.sigma_t *= t;
+  return p;
+}
 
 enum class ShapeParameter { compressive_strength, ductility };
 
@@ -89,6 +103,39 @@ inline ConcreteParameters scale_shape(const ConcreteParameters& p, ShapeParamete
 // Expected d log(shape ratio) / d log q, the first secant step.
 inline double shape_sensitivity(ShapeParameter which) {
   return which == ShapeParameter::compressive_strength ? 0.5 : -0.5;
+}
+
+// The factors the calibration fits (calibration.hpp), each with the ratio
+// it fits: alpha -> nu, q -> shape f_c / (E eps_c), d -> branch sigma(2
+// eps_c) / f_c, t -> f_t / f_c.
+enum class CalibrationFactor { alpha, q, d, t };
+
+// The search's first Jacobian: d ratio(row) / d log factor(col), nu itself
+// and the logarithms of the other ratios. Measured on the 75 x 150 mm
+// sample (docs/calibration/start_file_trials.csv, runs S, T1, T3, W1: a
+// lower bond sigma_t raises nu and the shape ratio), except nu's slope on
+// alpha, measured on the 40 x 80 mm one; a cross-effect not measured is 0
+// and learned from the runs. The tension softening is no factor: x 0.6
+// moved G_F / (f_t eps_c) by -2 % (W1), so G_F is judged, not fitted.
+inline double calibration_sensitivity(CalibrationFactor row, CalibrationFactor col, ShapeParameter shape) {
+  using F = CalibrationFactor;
+  if (row == col) {
+    switch (row) {
+      case F::alpha: return -0.04;
+      case F::q: return shape_sensitivity(shape);
+      case F::d: return crushing_ductility_sensitivity;
+      case F::t: return tensile_strength_sensitivity;
+    }
+  }
+  if (col == F::t) {
+    switch (row) {
+      case F::alpha: return -0.14;
+      case F::q: return -0.41;
+      case F::d: return -0.08;
+      default: return 0;
+    }
+  }
+  return 0;
 }
 
 }  // namespace bdem

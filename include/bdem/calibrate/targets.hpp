@@ -38,6 +38,17 @@ struct MonotonicTargets {
   }
 };
 
+// Direct tension targets of fib Model Code 2010 for the compressive
+// strength f_c [Pa]: f_ctm = 0.3 (f_c - 8 MPa)^(2/3) [MPa], G_F = 73
+// f_c^0.18 [N/m] (f_c in MPa).
+struct TensionTargets {
+  double f_t = 0, G_F = 0;
+};
+inline TensionTargets fib2010_tension_targets(double f_c) {
+  const double fcm = f_c / 1e6;
+  return {0.3e6 * std::pow(std::max(fcm - 8, 0.0), 2.0 / 3.0), 73 * std::pow(fcm, 0.18)};
+}
+
 // What a monotonic curve shows: E and nu fitted between 10 % and 40 % of
 // the peak on the first loading, f_c and eps_c at the peak, the stresses at
 // 1.5, 2, 2.5 and 3 eps_c on the descending branch (NAN if not reached).
