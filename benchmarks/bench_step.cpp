@@ -378,7 +378,7 @@ void forced_unit(Case& c, ForcedSeries& f, bool with) {
   auto& sim = *c.sim;
   std::vector<bdem::Index> ids;
   if (with) ids = c.picker->prime(sim, f.count, c.threads);
-  const auto& B = std::as_const(sim).bonds();
+  const auto& B = bench::stored_bonds(sim);
   const std::size_t before = B.broken.size();
   const std::uint64_t step0 = sim.step_count();
   const bdem::PhaseTimes p0 = sim.phase_times();
@@ -544,9 +544,9 @@ int main(int argc, char** argv) try {
       const auto t0 = clock::now();
       const double c0 = cpu_seconds();
       // (the count of broken bonds: a read after each step, on the master thread)
-      std::size_t before = std::as_const(*c.sim).bonds().broken.size(), done = 0;
+      std::size_t before = bench::stored_bonds(*c.sim).broken.size(), done = 0;
       c.sim->run_while([&] {
-        const std::size_t now = std::as_const(*c.sim).bonds().broken.size();
+        const std::size_t now = bench::stored_bonds(*c.sim).broken.size();
         c.break_steps += now != before;
         c.broke += now - before;
         before = now;

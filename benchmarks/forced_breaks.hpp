@@ -20,6 +20,25 @@
 
 namespace bench {
 
+// The store as it stands: with dead rows (engines that mask removed bonds'
+// rows until a compaction, whose const bonds() compacts them), or bonds().
+template <class Sim>
+const typename Sim::Bonds& stored_bonds(const Sim& sim) {
+#if defined(BDEM_SIMULATION_HAS_DEAD_BOND_ROWS)
+  return sim.stored_bonds();
+#else
+  return sim.bonds();
+#endif
+}
+template <class Bonds>
+bool dead_row(const Bonds& B, std::size_t b) {
+#if defined(BDEM_SIMULATION_HAS_DEAD_BOND_ROWS)
+  return B.is_dead(b);
+#else
+  return (void)B, (void)b, false;
+#endif
+}
+
 // A bond's cohesion spent in shear: its largest cohesive shear strain past
 // full softening (linear: one softening scale past gamma_0; exponential:
 // 800 scales, where exp(-x) is 0 in double), so D_s = 1 and
@@ -49,17 +68,18 @@ public:
   explicit ForcedBreaks(std::uint64_t seed) : rng_(seed) {}
 
   // Primes `count` intact bonds of `sim` to break in its next step and
-  // returns their ids (BondStore::id). The store is edited in place through
-  // the const accessor: the mutable bonds() tells the executors that rows
-  // changed, and a team would rebuild its incidence or routes in the next
-  // step (O(bonds), on one thread), work that a bond breaking in its law
-  // does not cause. Only law histories change here, and every executor
+  // returns their ids (BondStore::id). The store is edited in place as it
+  // stands (stored_bonds(): the dead rows of removed bonds stay, and are
+  // not picked): the mutable bonds() tells the executors that rows
+  // changed, and the const one compacts dead rows, so a team would rebuild
+  // its incidence or routes in the next step (O(bonds), on one thread),
+  // work that a bond breaking in its law does not cause. Only law histories change here, and every executor
   // reads them from the store in the next step, but for the owned team's
   // ghosts (its threads' copies of bonds with a particle another thread
   // owns, renewed with the routes): so only bonds no thread ghosts under
   // the current split are picked.
   std::vector<bdem::Index> prime(Sim& sim, std::size_t count, int threads) {
-    auto& B = const_cast<Bonds&>(std::as_const(sim).bonds());
+    auto& B = const_cast<Bonds&>(stored_bonds(sim));
     const std::size_t nb = B.size();
     const std::vector<std::size_t> split = owned_split(sim, threads, nb);
     std::vector<bdem::Index> ids;
@@ -69,7 +89,8 @@ public:
       if (nb == 0 || tries > 1000 * (count + 10))
         throw std::runtime_error("--force-breaks: too few intact bonds to pick from");
       const std::size_t b = row(rng_);
-      if (picked.count(b) || std::as_const(B).state[b].faces != S(0) || ghosted(B, split, b)) continue;
+      if (picked.count(b) || dead_row(B, b) || std::as_const(B).state[b].faces != S(0) || ghosted(B, split, b))
+        continue;
       const auto& p = sim.table().bond(B.pair[b]);
       if (!bdem::with_state(B.state, b, [&](auto& s) { return exhaust_shear_cohesion<S>(p, s); }))
         throw std::runtime_error("--force-breaks: a primed bond would not break");

@@ -1,8 +1,12 @@
 #pragma once
 // Structure-of-arrays store of cohesive bonds (MODEL.md 2.2) with the law's
-// history per bond. Broken bonds are compacted out, unless their law keeps
-// the pair as a crack face (the row stays); their records are kept for
-// crack output.
+// history per bond. Broken bonds are removed, unless their law keeps the
+// pair as a crack face (the row stays); their records are kept for crack
+// output. A removed bond's row is first masked where it stands (`dead`,
+// kill()) and compacted out later (compact_dead()): the engine compacts at
+// its neighbour rebuilds and before any reader sees the store
+// (docs/ENGINE.md, "Dead rows").
+#include <bdem/core/error.hpp>
 #include <bdem/core/law_state.hpp>
 #include <bdem/core/law_state_column.hpp>
 #include <bdem/core/phase_table.hpp>
@@ -64,6 +68,9 @@ public:
   std::vector<S> normal_force;        // sigma_n A, positive in tension
   std::vector<S> damage;
   std::vector<S> strain_normal;       // eps_n at the last force evaluation
+  // 1: the bond broke and its row waits for compact_dead(); every pass and
+  // reader skips it (not checkpointed: a store is compacted before a save).
+  std::vector<std::uint8_t> dead;
 
   std::vector<BrokenBond<S>> broken;  // the crack record
 
@@ -75,20 +82,42 @@ public:
   static auto columns_of(Self& self) {
     return std::tie(self.id, self.i, self.j, self.pair, self.length0, self.area, self.branch_i,
                     self.shear_displacement, self.state, self.normal_force, self.damage,
-                    self.strain_normal);
+                    self.strain_normal, self.dead);
   }
   // The history a bond carries from step to step (of columns_of): what a
-  // copy of rows must renew to evaluate them as their owner would.
+  // copy of rows must renew to evaluate them as their owner would (whether
+  // the bond still stands included).
   template <class Self>
   static auto history_of(Self& self) {
-    return std::tie(self.shear_displacement, self.state);
+    return std::tie(self.shear_displacement, self.state, self.dead);
   }
   auto columns() { return columns_of(*this); }
   auto columns() const { return columns_of(*this); }
 
   // Rows: intact bonds and the crack faces of broken ones (those whose law
-  // kept the pair, BondStress::crack_face).
+  // kept the pair, BondStress::crack_face), and the dead rows of removed
+  // ones until compact_dead().
   std::size_t size() const { return i.size(); }
+  // Dead rows (flagged in `dead`), and whether row b is one.
+  std::size_t dead_rows() const { return dead_rows_; }
+  bool is_dead(std::size_t b) const { return dead[b] != 0; }
+  // Changes whenever a row dies or the dead rows go (kill, compact_dead,
+  // compact): what a copy of the flags (OwnedRoutes) compares.
+  std::uint64_t mask_version() const { return mask_version_; }
+  // Masks row b: the bond is removed, its row stays until compact_dead().
+  void kill(std::size_t b) {
+    if (dead[b]) return;
+    dead[b] = 1;
+    ++dead_rows_;
+    ++mask_version_;
+  }
+  // Removes the dead rows, keeping the order of the rest. Returns the
+  // number removed.
+  std::size_t compact_dead() {
+    if (dead_rows_ == 0) return 0;
+    const std::vector<std::uint8_t> remove = dead;
+    return compact(remove);
+  }
   std::size_t crack_faces() const {
     return std::size_t(std::count_if(broken.begin(), broken.end(),
                                      [](const BrokenBond<S>& b) { return b.crack_face; }));
@@ -139,6 +168,8 @@ public:
       ++w;
     }
     each(columns(), [&](auto& c) { c.resize(w); });
+    recount_dead();
+    ++mask_version_;
     return n - w;
   }
 
@@ -176,21 +207,34 @@ public:
     take_rows(columns_of(out), columns(), r, true);
     out.broken.clear();
     out.created_ = created_;
+    out.recount_dead();
+    ++out.mask_version_;
   }
-  // Row k takes the history (shear displacement, law state) of from's row r[k].
+  // Row k takes the history (shear displacement, law state, dead flag) of
+  // from's row r[k].
   void copy_history(const BondStore& from, const std::vector<Index>& r) {
     take_rows(history_of(*this), history_of(from), r, false);
+    recount_dead();
+    ++mask_version_;
   }
 
-  // Checkpoints (io/checkpoint.hpp): the columns, the crack record and the
+  // Checkpoints (io/checkpoint.hpp): the columns but `dead` (a store is
+  // saved compacted: compact_dead() first), the crack record and the
   // creation count; a loaded store whose columns disagree is refused.
   template <class Archive>
   void checkpoint(Archive& ar) {
-    each(columns(), [&](auto& c) { ar(c); });
+    if constexpr (!Archive::loading)
+      require(dead_rows_ == 0, "dead bond rows at a save", dead_rows_, "compact_dead() first");
+    each(columns(), [&](auto& c) {
+      if (static_cast<const void*>(&c) != static_cast<const void*>(&dead)) ar(c);
+    });
     ar(broken);
     std::uint64_t created = created_;
     ar(created);
     if constexpr (Archive::loading) {
+      dead.assign(i.size(), 0);
+      dead_rows_ = 0;
+      ++mask_version_;
       if (!columns_agree() || created + crack_faces() < size() + broken.size())
         ar.fail("corrupt: the stored bond columns disagree");
       created_ = std::size_t(created);
@@ -235,7 +279,11 @@ private:
     }(std::make_index_sequence<std::tuple_size_v<std::remove_reference_t<To>>>{});
   }
 
+  void recount_dead() { dead_rows_ = std::size_t(std::count(dead.begin(), dead.end(), std::uint8_t(1))); }
+
   std::size_t created_ = 0;
+  std::size_t dead_rows_ = 0;
+  std::uint64_t mask_version_ = 0;
 };
 
 }  // namespace bdem

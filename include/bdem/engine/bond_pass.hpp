@@ -84,19 +84,60 @@ public:
   unsigned vector_width() const { return kernels_.width; }
 
   // The sums of `blocks` bond blocks (their partial[0 .. 2) in partials()),
-  // in block order: the power on the bonds.
+  // in block order: the power on the bonds. With dead rows in the store
+  // (prepare()), the sums are those of blocks of reduction_block live
+  // bonds, as the compacted store gives them: each block of rows sums the
+  // live block that begins in it, and keeps the terms of its first live
+  // rows that belong to the one begun before it (carry), added here in
+  // row order.
   std::vector<S>& partials() { return partials_; }
   S* partial(std::size_t block) { return &partials_[2 * block]; }
   S power(std::size_t blocks) const {
     S work = 0;
-    for (std::size_t k = 0; k < blocks; ++k) work += partials_[2 * k + 1];
+    if (!masked_) {
+      for (std::size_t k = 0; k < blocks; ++k) work += partials_[2 * k + 1];
+      return work;
+    }
+    S open = 0;
+    bool begun = false;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      const std::size_t carry = carry_of(k), live = live_before_[k + 1] - live_before_[k];
+      for (std::size_t q = 0; q < carry; ++q) open -= carry_[k * reduction_block + q];
+      if (carry < live) {
+        if (begun) work += open;
+        open = partials_[2 * k + 1];
+        begun = true;
+      }
+    }
+    if (begun) work += open;
     return work;
+  }
+  // Before a step's pass over B (serial): its dead rows, counted per block
+  // for power() when B has any.
+  void prepare(const Bonds& B) {
+    masked_ = B.dead_rows() != 0;
+    if (!masked_ || (prepared_version_ == B.mask_version() && prepared_rows_ == B.size())) return;
+    prepared_version_ = B.mask_version();
+    prepared_rows_ = B.size();
+    const std::size_t blocks = block_count(B.size());
+    live_before_.resize(blocks + 1);
+    std::size_t live = 0;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      live_before_[k] = live;
+      const auto first = B.dead.begin() + std::ptrdiff_t(k * reduction_block);
+      const auto last = B.dead.begin() + std::ptrdiff_t(std::min(B.size(), (k + 1) * reduction_block));
+      live += std::size_t(last - first) - std::size_t(std::count(first, last, std::uint8_t(1)));
+    }
+    live_before_[blocks] = live;
+    carry_.resize(B.size());
   }
 
   // The elastic energy in the bonds at the last force evaluation: from
   // each bond's law state and the strain it saw (normal strain kept per
-  // bond, shear strain u_s / L0), in fixed blocks.
+  // bond, shear strain u_s / L0), in fixed blocks (of live bonds: dead rows
+  // are skipped, as if compacted out).
   S stored_energy(const Bonds& B) const {
+    if (B.dead_rows() != 0) return stored_energy_masked(B);
     S stored = 0;
     for (std::size_t k = 0; k < block_count(B.size()); ++k) {
       S block = 0;
@@ -116,6 +157,9 @@ public:
   // and the block's sums in partial[0 .. 2) (0 and the power on the bonds).
   // The arithmetic of a bond is the same in every pass (and the same as in
   // the first engine).
+  // Dead rows (BondStore::dead) give no force, change no state and add
+  // nothing to the books; the per-bond rows of the arrays pass are zero
+  // for them.
   template <BondDelivery Pass>
   BDEM_FLATTEN void block(ParticleStore<S>& P, Bonds& B, S dt, std::size_t b0, std::size_t b1,
                           S* partial, std::vector<PendingBreak<S>>& broken,
@@ -144,6 +188,24 @@ public:
     S work = 0;
     S* const strain_normal = B.strain_normal.data();
     auto bond_at = [list](std::size_t k) { return list ? std::size_t(list[k]) : k; };
+    const std::uint8_t* const dead = B.dead_rows() != 0 ? B.dead.data() : nullptr;
+    // (with dead rows: the powers of this block's first live rows, of the
+    // live block begun before it, go to carry_, power())
+    std::size_t carry_left = 0;
+    S* carry_out = nullptr;
+    if (Pass != BondDelivery::ghost && masked_ && !list) {
+      carry_left = carry_of(b0 / reduction_block);
+      carry_out = carry_.data() + b0;
+    }
+    auto skip = [&](std::size_t b) {  // (a dead row)
+      if constexpr (Pass == BondDelivery::arrays) {
+        out_f[b] = Vec3<S>::Zero();
+        out_tj[b] = Vec3<S>::Zero();
+        out_ti[b] = Vec3<S>::Zero();
+      } else {
+        (void)b;
+      }
+    };
     // The particle i of the current run of bonds (sorted by i) keeps its
     // force and torque in registers while the run lasts: the same additions
     // in the same order, without a store-to-load chain through memory from
@@ -190,7 +252,12 @@ public:
         }
       }
       if constexpr (Pass == BondDelivery::ghost) return;  // (its owner keeps the outputs and books)
-      work -= power;
+      if (carry_left != 0) [[unlikely]] {
+        *carry_out++ = power;
+        --carry_left;
+      } else {
+        work -= power;
+      }
       normal_force[b] = bond_normal_force;
       damage[b] = bond_damage;
       strain_normal[b] = bond_strain_normal;
@@ -205,6 +272,10 @@ public:
       return store[p];
     };
     auto one = [&](std::size_t b) {
+      if (dead && dead[b]) [[unlikely]] {
+        skip(b);
+        return;
+      }
       const Index i = bi[b], j = bj[b];
       const Vec3<S>&xi = row(x, to.halo_x, i), &xj = row(x, to.halo_x, j);
       const Vec3<S>&wi = row(w, to.halo_w, i), &wj = row(w, to.halo_w, j);
@@ -282,11 +353,23 @@ public:
           (!reads_halo(k, n)                 ? kernels_.kinematics
            : Pass == BondDelivery::ghost ? kernels_.kinematics_halo
                                          : kernels_.kinematics_halo_j)(in, k, n, t);
-          const unsigned by_law =
-              lanes_ ? lanes_(lanes_table_, pair, lane_state, list, k, n, t) : (1u << n) - 1;
+          // (the slots of dead rows: no law, no state change, no output;
+          // the law's lanes update every slot, so a batch with one runs
+          // the law bond by bond)
+          unsigned dead_slots = 0;
+          if (dead) [[unlikely]]
+            for (std::size_t q = 0; q < n; ++q) dead_slots |= unsigned(dead[bond_at(k + q)] != 0) << q;
+          const unsigned by_law = lanes_ && dead_slots == 0
+                                      ? lanes_(lanes_table_, pair, lane_state, list, k, n, t)
+                                      : (1u << n) - 1;
           for (std::size_t q = 0; q < n; ++q) {
             failure[q] = BondFailure::none;
             if (!(by_law & (1u << q))) continue;
+            if (dead_slots & (1u << q)) [[unlikely]] {
+              t.stress_normal[q] = t.damage[q] = 0;
+              for (int d = 0; d < 3; ++d) t.stress_shear[d][q] = 0;
+              continue;
+            }
             const std::size_t c = bond_at(k + q);
             BondStrain<S> e{t.strain_normal[q], column(t.strain_shear, q)};
             if constexpr (moments) {
@@ -331,6 +414,10 @@ public:
           kernels_.forces(t, n);
           for (std::size_t q = 0; q < n; ++q) {
             const std::size_t c = bond_at(k + q);
+            if (dead_slots & (1u << q)) [[unlikely]] {
+              skip(c);
+              continue;
+            }
             if constexpr (moments) {
               finish(c, column(t.shear_displacement, q), t.power[q] + moment.power[q], t.normal_force[q],
                      t.damage[q], t.strain_normal[q], failure[q], column(t.force, q),
@@ -450,12 +537,42 @@ private:
     }
   }
 
+  // The elastic energy with dead rows: blocks of reduction_block live bonds.
+  S stored_energy_masked(const Bonds& B) const {
+    S stored = 0, block = 0;
+    std::size_t in_block = 0;
+    for (std::size_t b = 0; b < B.size(); ++b) {
+      if (B.is_dead(b)) continue;
+      const S l0 = B.length0[b];
+      const BondStrain<S> e{B.strain_normal[b], B.shear_displacement[b] / l0};
+      block += BondLaw::stored_energy_density(params_[B.pair[b]], B.state[b], e) * B.area[b] * l0;
+      if (++in_block == reduction_block) {
+        stored += block;
+        block = 0;
+        in_block = 0;
+      }
+    }
+    if (in_block != 0) stored += block;
+    return stored;
+  }
+  // Of block k's live rows, how many belong to the live block begun before it.
+  std::size_t carry_of(std::size_t k) const {
+    const std::size_t begun = live_before_[k] % reduction_block;
+    return begun == 0 ? 0 : std::min(reduction_block - begun, live_before_[k + 1] - live_before_[k]);
+  }
+
   using Lanes = BondLawLanes<BondLaw>;
   std::vector<Params> params_;
   BondBatchKernels kernels_;
   typename Lanes::Table lanes_table_{};
   typename Lanes::Kernel lanes_ = nullptr;
   std::vector<S> partials_;
+  // The dead rows of the store last prepared (prepare()).
+  bool masked_ = false;
+  std::uint64_t prepared_version_ = ~std::uint64_t(0);
+  std::size_t prepared_rows_ = 0;
+  std::vector<std::size_t> live_before_;  // per block (and one past): live rows before it
+  std::vector<S> carry_;                  // per row (carry_of)
 };
 
 }  // namespace bdem

@@ -1,7 +1,8 @@
 #pragma once
 // Bond breakage (MODEL.md 2.4): what a bond pass records of the bonds that
 // failed (in bond order), the crack record it becomes, the contacts the
-// removed bonds free and the compaction of their rows. A bond whose law
+// removed bonds free and the masking of their rows (BondStore::kill: the
+// rows stand, dead, until the engine compacts the store). A bond whose law
 // keeps the pair as a crack face stays in the store (BondStress::crack_face).
 #include <bdem/core/bonds.hpp>
 #include <bdem/core/contacts.hpp>
@@ -33,8 +34,9 @@ public:
   // appends its threads' lists in thread order: the same order).
   std::vector<PendingBreak<S>>& list() { return breaks_; }
   bool empty() const { return breaks_.empty(); }
-  // The engine's bond-row count after the last removal (ForcePassParts):
-  // what an executor rebuilds for those rows is breakage work (PhaseTimes).
+  // The engine's bond-row version after the last compaction of dead rows
+  // (Simulation): what an executor rebuilds for those rows is breakage
+  // work (PhaseTimes).
   std::uint64_t rows_removed = 0;
   void clear() { breaks_.clear(); }
 
@@ -59,25 +61,24 @@ public:
     return freed;
   }
 
-  // Removes the rows of the recorded bonds that are not crack faces and
-  // clears the list. Returns whether any row went (crack faces only: the
-  // rows, and what executors derived from them, stand).
+  // Masks the rows of the recorded bonds that are not crack faces (they
+  // stand, dead, and no pass evaluates them again) and clears the list.
+  // Returns whether any row died. No row moves: what executors derived
+  // from the rows stands.
   template <class Bonds>
-  bool compact(Bonds& B) {
-    const bool removes =
-        std::any_of(breaks_.begin(), breaks_.end(), [](const PendingBreak<S>& k) { return !k.crack_face; });
-    if (removes) {
-      remove_.assign(B.size(), 0);
-      for (const auto& k : breaks_) remove_[k.bond] = !k.crack_face;
-      B.compact(remove_);
-    }
+  bool remove(Bonds& B) {
+    bool removes = false;
+    for (const auto& k : breaks_)
+      if (!k.crack_face) {
+        B.kill(k.bond);
+        removes = true;
+      }
     breaks_.clear();
     return removes;
   }
 
 private:
   std::vector<PendingBreak<S>> breaks_;
-  std::vector<std::uint8_t> remove_;
 };
 
 }  // namespace bdem

@@ -76,7 +76,7 @@ public:
         blow_up(v, stiffness, p, "its position, velocity or spin is not finite");
     const auto& B = v.bonds;
     for (std::size_t b = 0; b < B.size(); ++b)
-      if (!std::isfinite(B.normal_force[b]))
+      if (!B.is_dead(b) && !std::isfinite(B.normal_force[b]))
         blow_up(v, stiffness, B.i[b],
                 detail::concat("bond ", B.id[b], " (particles ", B.i[b], "-", B.j[b],
                                ") has the normal force ", B.normal_force[b]));

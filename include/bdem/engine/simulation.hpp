@@ -187,6 +187,7 @@ public:
 
   // One step, in the order of the step.
   void step() {
+    compact_if_due();
     PhaseClock clock(timing_ ? &times_ : nullptr);
     if (!candidates_.valid() || needs_rebuild()) rebuild_candidates();      // search
     if (!time_step_.chosen()) choose_time_step();
@@ -257,10 +258,20 @@ public:
   // step). To read, use the const one (std::as_const(sim).bonds()).
   Bonds& bonds() {
     update_bond_energy();
+    compact_bonds();
     ++bond_rows_;
     return bonds_;
   }
-  const Bonds& bonds() const { return bonds_; }
+  // The bonds, without the dead rows of bonds removed since the last
+  // compaction (docs/ENGINE.md, "Dead rows"): compacts them out first (an
+  // O(bonds) cost, and the executors' rebuild at the next step, after a
+  // step that removed bonds). stored_bonds(): the store as it stands,
+  // dead rows flagged (BondStore::dead), for a reader every step.
+  const Bonds& bonds() const {
+    compact_bonds();
+    return bonds_;
+  }
+  const Bonds& stored_bonds() const { return bonds_; }
   const Contacts& contacts() const { return contacts_; }
   const Table& table() const { return table_; }
   const SimulationSettings<S>& settings() const { return settings_; }
@@ -303,6 +314,7 @@ public:
     ar.section("particles");
     ar(particles_); ar(particle_id_);
     ar.section("bonds");
+    if constexpr (!Archive::loading) compact_bonds();  // (a store is saved without dead rows)
     ar(bonds_); ar(bond_energy_stale_);
     ar.section("contacts");
     ar(contacts_); ar(candidates_);
@@ -325,6 +337,7 @@ private:
                                      timing_ ? &times_.exact_skin_checks : nullptr);
   }
   void rebuild_candidates() {
+    compact_bonds();
     if (timing_) ++times_.rebuilds;
     if (settings_.reorder_distance > S(0) &&
         candidates_.moved_far_since_reorder(particles_, settings_.reorder_distance))
@@ -338,6 +351,7 @@ private:
     return [this](std::vector<S>& kt, std::vector<S>& kr) { stiffness(kt, kr); };
   }
   void apply_order(const std::vector<Index>& order) {
+    compact_bonds();
     update_bond_energy();
     bool identity = true;
     for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
@@ -370,6 +384,7 @@ private:
   // The team of the next step if it can run inside a region of
   // `max_threads` (neighbours valid, time step chosen), else 1.
   int region_team(int max_threads) {
+    compact_if_due();
     if (max_threads <= 1 || !candidates_.valid() || !time_step_.chosen() || needs_rebuild()) return 1;
     return forces_.threads(max_threads, interactions());
   }
@@ -426,6 +441,17 @@ private:
     clock.lap(PhaseTimes::observers);
     if (timing_) ++times_.steps;
   }
+  // The dead rows of removed bonds go (BondStore::compact_dead): at the
+  // neighbour rebuilds, before any reader, and at a step's start when they
+  // exceed 1/8 of the rows. The books sum live bonds in the same blocks
+  // with dead rows or without (BondPass::power), so when it runs changes
+  // no bit.
+  void compact_bonds() const {
+    if (bonds_.compact_dead() != 0) breakage_.rows_removed = ++bond_rows_;
+  }
+  void compact_if_due() {
+    if (bonds_.dead_rows() > bonds_.size() / 8) compact_bonds();
+  }
   // The elastic energy in the bonds, summed when it is asked for (energy(),
   // every output, not every step).
   void update_bond_energy() const {
@@ -438,10 +464,10 @@ private:
   ParticleStore<S> particles_;
   Table table_;
   SimulationSettings<S> settings_;
-  Bonds bonds_;
+  mutable Bonds bonds_;  // (mutable: the const readers compact its dead rows)
   Contacts contacts_;
   std::vector<Index> particle_id_;
-  std::uint64_t bond_rows_ = 0;  // (changes whenever bond rows are added, removed or moved)
+  mutable std::uint64_t bond_rows_ = 0;  // (changes whenever bond rows are added, removed or moved)
   // The parts of a step.
   static constexpr bool integrator_reports_moves = [] {
     if constexpr (requires { IntegratorType::reports_max_displacement; })
@@ -453,7 +479,7 @@ private:
   TimeStepControl<S> time_step_;
   BondPass<BondLawType> bond_pass_;
   ContactPass<ContactLawType> contact_pass_;
-  Breakage<S> breakage_;
+  mutable Breakage<S> breakage_;
   ForcePass<Model> forces_;
   SpinBarrier region_barrier_;
   std::vector<Boundary> boundaries_;

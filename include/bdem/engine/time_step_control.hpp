@@ -32,6 +32,7 @@ void interaction_stiffness(const ParticleStore<S>& P, const Bonds& B,
   kt.assign(P.size(), S(0));
   kr.assign(P.size(), S(0));
   for (std::size_t b = 0; b < B.size(); ++b) {
+    if (B.is_dead(b)) continue;  // (a removed bond's row, not yet compacted)
     const auto& p = bond_params[B.pair[b]];
     const S scale = B.area[b] / B.length0[b];
     const S kn = BondLaw::normal_modulus(p) * scale, ks = BondLaw::shear_modulus(p) * scale;

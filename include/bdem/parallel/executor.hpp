@@ -127,10 +127,11 @@ struct ForcePassParts {
   void record_breakage() {
     if (breakage.record(bonds, contacts, particles, step, time)) contact_pass.invalidate();
   }
-  // The rows of the removed bonds go (after record_breakage).
+  // The rows of the removed bonds die (after record_breakage): masked where
+  // they stand, compacted by the Simulation later (no row moves here).
   void compact_breakage() {
     time_step.bonds_broke();
-    if (breakage.compact(bonds)) breakage.rows_removed = ++bond_rows;
+    breakage.remove(bonds);
   }
 };
 

@@ -29,8 +29,9 @@ namespace bdem {
 // thread reads what another writes in the pass but the particle states of
 // the step before (like the halo of a domain decomposition). The copies
 // are taken when the routes are built and renewed after any step that did
-// not advance them (a step of another executor); broken or edited bonds
-// rebuild the routes.
+// not advance them (a step of another executor) or after rows died (their
+// dead flags are history: BondStore::history_of); edited or compacted bond
+// rows rebuild the routes.
 template <class Bonds>
 struct TeamRoutes {
   std::size_t particles[2] = {0, 0};
@@ -125,7 +126,8 @@ public:
 
   // The routes for the shares, rebuilt when the shares or the bond rows
   // (`rows`, their version) changed; else the ghosts' history renewed
-  // unless the last owned step was the one before `step`.
+  // unless the last owned step was the one before `step` and no row died
+  // since the last renewal.
   void route(const std::vector<TeamShare>& shares, const ParticleStore<S>& P, const Bonds& B,
              std::uint64_t rows, std::uint64_t step) {
     const std::size_t threads = shares.size(), nb = B.size();
@@ -138,11 +140,12 @@ public:
               routes_[t].bonds[1] == std::min(nb, share.bond_blocks[1] * reduction_block);
     }
     if (valid) {
-      if (ghosts_current_at_ != step)
+      if (ghosts_current_at_ != step || masks_ != B.mask_version())
         for (Routes& r : routes_) {
           r.ghosts_before.copy_history(B, r.before);
           r.ghosts_after.copy_history(B, r.after);
         }
+      masks_ = B.mask_version();
       return;
     }
     routes_.resize(threads);
@@ -182,6 +185,7 @@ public:
     route_halo(P.size(), B, owner_of);
     valid_ = true;
     rows_ = rows;
+    masks_ = B.mask_version();
   }
   // After an owned step before `step`: its ghosts are current for it.
   void advanced(std::uint64_t step) { ghosts_current_at_ = step; }
@@ -315,6 +319,7 @@ private:
   std::vector<Routes> routes_;
   bool valid_ = false;
   std::uint64_t rows_ = 0;  // (the bond rows the routes were built for)
+  std::uint64_t masks_ = 0;  // (the store's dead flags the ghosts copied: BondStore::mask_version)
   std::uint64_t ghosts_current_at_ = std::numeric_limits<std::uint64_t>::max();
   std::vector<Index> team_j_;
   Index halo_from_ = ~Index(0);

@@ -22,6 +22,7 @@ public:
     f.particles.clear_forces();
     const std::size_t nb = f.bonds.size(), bond_blocks = block_count(nb);
     f.bond_pass.partials().resize(2 * bond_blocks);
+    f.bond_pass.prepare(f.bonds);
     f.breakage.clear();
     for (std::size_t k = 0; k < bond_blocks; ++k)
       f.template bond_block<BondDelivery::direct>(k * reduction_block,

@@ -119,6 +119,7 @@ protected:
     s.nb = f.bonds.size();
     s.bond_blocks = block_count(s.nb);
     f.bond_pass.partials().resize(2 * s.bond_blocks);
+    f.bond_pass.prepare(f.bonds);
     contact_rows_.resize(f.contacts.size());
     if (broken_.size() < std::size_t(threads)) broken_.resize(std::size_t(threads));
     for (auto& list : broken_)
