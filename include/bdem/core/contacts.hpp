@@ -69,7 +69,8 @@ public:
 
   // The bond of pair (a, b), a < b, broke: the pair may now be in contact;
   // `overlap` (> 0 for a crushed bond) becomes its reference overlap.
-  void release_bond(Index a, Index b, S overlap = S(0)) {
+  // Returns the pair's candidate row (size() when it is no candidate).
+  std::size_t release_bond(Index a, Index b, S overlap = S(0)) {
     const std::uint64_t key = pair_key(a, b);
     auto lo = std::lower_bound(i.begin(), i.end(), a);
     for (auto k = std::size_t(lo - i.begin()); k < size() && i[k] == a; ++k)
@@ -77,8 +78,9 @@ public:
         bonded[k] = 0;
         if (reference_overlap.size() != size()) reference_overlap.resize(size(), S(0));
         reference_overlap[k] = std::max(S(0), overlap);
-        return;
+        return k;
       }
+    return size();
   }
 
   // Renames particle indices after a particle permutation (new k = old

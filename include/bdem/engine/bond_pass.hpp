@@ -353,15 +353,14 @@ public:
           (!reads_halo(k, n)                 ? kernels_.kinematics
            : Pass == BondDelivery::ghost ? kernels_.kinematics_halo
                                          : kernels_.kinematics_halo_j)(in, k, n, t);
-          // (the slots of dead rows: no law, no state change, no output;
-          // the law's lanes update every slot, so a batch with one runs
-          // the law bond by bond)
+          // (the slots of dead rows: no law, no state change, no output)
           unsigned dead_slots = 0;
           if (dead) [[unlikely]]
             for (std::size_t q = 0; q < n; ++q) dead_slots |= unsigned(dead[bond_at(k + q)] != 0) << q;
-          const unsigned by_law = lanes_ && dead_slots == 0
-                                      ? lanes_(lanes_table_, pair, lane_state, list, k, n, t)
-                                      : (1u << n) - 1;
+          const unsigned by_law =
+              !lanes_           ? (1u << n) - 1
+              : dead_slots == 0 ? lanes_(lanes_table_, pair, lane_state, list, k, n, t)
+                                : lanes_keeping(dead_slots, pair, lane_state, list, k, n, t);
           for (std::size_t q = 0; q < n; ++q) {
             failure[q] = BondFailure::none;
             if (!(by_law & (1u << q))) continue;
@@ -537,6 +536,21 @@ private:
     }
   }
 
+  // The law's lanes over a batch with dead rows: they update every slot, so
+  // the dead slots' states are put back after.
+  template <class Row>
+  [[gnu::noinline]] unsigned lanes_keeping(unsigned dead_slots, const PairIndex* pair, Row* state,
+                                           const Index* list, std::size_t k, std::size_t n,
+                                           BondBatch& t) const {
+    Row kept[BondBatch::size];
+    auto row_of = [&](std::size_t q) { return list ? std::size_t(list[k + q]) : k + q; };
+    for (std::size_t q = 0; q < n; ++q)
+      if (dead_slots & (1u << q)) kept[q] = state[row_of(q)];
+    const unsigned by_law = lanes_(lanes_table_, pair, state, list, k, n, t);
+    for (std::size_t q = 0; q < n; ++q)
+      if (dead_slots & (1u << q)) state[row_of(q)] = kept[q];
+    return by_law;
+  }
   // The elastic energy with dead rows: blocks of reduction_block live bonds.
   S stored_energy_masked(const Bonds& B) const {
     S stored = 0, block = 0;

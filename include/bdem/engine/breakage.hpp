@@ -42,9 +42,11 @@ public:
 
   // Records the broken bonds at (step, time) in the store's crack record
   // and frees the contact candidates of the removed ones (a crack face
-  // keeps its pair out of the contacts). Returns whether it freed any.
-  template <class Bonds>
-  bool record(Bonds& B, ContactStore<S>& C, const ParticleStore<S>& P, std::uint64_t step, S time) {
+  // keeps its pair out of the contacts), calling freed(c) with each freed
+  // candidate row (ContactStore::release_bond). Returns whether it freed any.
+  template <class Bonds, class Freed>
+  bool record(Bonds& B, ContactStore<S>& C, const ParticleStore<S>& P, std::uint64_t step, S time,
+              Freed&& freed_row) {
     for (const auto& k : breaks_) {
       const std::size_t b = k.bond;
       B.broken.push_back({B.id[b], B.i[b], B.j[b], B.pair[b], k.mode, step, time, k.position,
@@ -55,7 +57,7 @@ public:
       if (k.crack_face) continue;
       const Index i = B.i[k.bond], j = B.j[k.bond];
       const S overlap = P.radius[i] + P.radius[j] - (P.position[j] - P.position[i]).norm();
-      C.release_bond(i, j, overlap);
+      freed_row(C.release_bond(i, j, overlap));
       freed = true;
     }
     return freed;

@@ -28,8 +28,20 @@ public:
   explicit ContactPass(std::vector<Params> params) : params_(std::move(params)) {}
   const std::vector<Params>& params() const { return params_; }
 
-  // The candidates changed (a rebuild, a reordering, a freed bond).
+  // The candidates changed (a rebuild, a reordering).
   void invalidate() { valid_ = false; }
+  // Candidate c of C was freed from its bond (ContactStore::release_bond):
+  // it joins the active list where refresh() would put it (the list stays
+  // in candidate order), without a rebuild; version() changes.
+  template <class PairOf>
+  void activate(const ContactStore<S>& C, std::size_t c, const PairOf& pair_of) {
+    if (!valid_ || c >= C.size()) return;  // (a stale list: refresh() rebuilds it)
+    const auto at = std::lower_bound(active_.begin(), active_.end(), Index(c));
+    if (at != active_.end() && *at == Index(c)) return;
+    active_.insert(at, Index(c));
+    pair_[c] = pair_of(C.i[c], C.j[c]);
+    ++version_;
+  }
   // The active list of C, rebuilt if it is stale (pair_of(a, b): the phase
   // pair of two particles); the slots for C's candidates. Returns whether
   // the list was rebuilt (version() then changed).

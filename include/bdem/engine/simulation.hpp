@@ -262,15 +262,11 @@ public:
     ++bond_rows_;
     return bonds_;
   }
-  // The bonds, without the dead rows of bonds removed since the last
-  // compaction (docs/ENGINE.md, "Dead rows"): compacts them out first (an
-  // O(bonds) cost, and the executors' rebuild at the next step, after a
-  // step that removed bonds). stored_bonds(): the store as it stands,
-  // dead rows flagged (BondStore::dead), for a reader every step.
-  const Bonds& bonds() const {
-    compact_bonds();
-    return bonds_;
-  }
+  // The bonds, the dead rows of removed ones compacted out first (O(bonds)
+  // after a step that removed some; docs/ENGINE.md, "Dead rows").
+  // stored_bonds(): the store as it stands, dead rows flagged, for a
+  // reader every step.
+  const Bonds& bonds() const { return compact_bonds(), bonds_; }
   const Bonds& stored_bonds() const { return bonds_; }
   const Contacts& contacts() const { return contacts_; }
   const Table& table() const { return table_; }
@@ -441,11 +437,10 @@ private:
     clock.lap(PhaseTimes::observers);
     if (timing_) ++times_.steps;
   }
-  // The dead rows of removed bonds go (BondStore::compact_dead): at the
-  // neighbour rebuilds, before any reader, and at a step's start when they
-  // exceed 1/8 of the rows. The books sum live bonds in the same blocks
-  // with dead rows or without (BondPass::power), so when it runs changes
-  // no bit.
+  // The dead rows of removed bonds go: at the neighbour rebuilds, before
+  // a reader, and at a step's start past 1/8 of the rows. The books sum
+  // the same blocks of live bonds either way (BondPass::power): no bit
+  // depends on when.
   void compact_bonds() const {
     if (bonds_.compact_dead() != 0) breakage_.rows_removed = ++bond_rows_;
   }

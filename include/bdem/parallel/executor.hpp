@@ -125,7 +125,12 @@ struct ForcePassParts {
   void book_contacts() { contact_pass.sum_energy(energy); }
   // The crack record of the step's breakages, and the contacts they free.
   void record_breakage() {
-    if (breakage.record(bonds, contacts, particles, step, time)) contact_pass.invalidate();
+    // (a freed candidate joins the active list in place: ContactPass::activate)
+    breakage.record(bonds, contacts, particles, step, time, [this](std::size_t c) {
+      contact_pass.activate(contacts, c, [this](Index a, Index b) {
+        return table.pair(particles.phase[a], particles.phase[b]);
+      });
+    });
   }
   // The rows of the removed bonds die (after record_breakage): masked where
   // they stand, compacted by the Simulation later (no row moves here).

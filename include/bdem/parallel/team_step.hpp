@@ -195,7 +195,7 @@ protected:
     for (const auto& list : broken_) breaks.insert(breaks.end(), list.begin(), list.end());
     previous_active_ = f.contact_pass.active();
     f.record_breakage();
-    if (f.refresh_contacts()) {
+    if (f.refresh_contacts() || incidence_version_ != f.contact_pass.version()) {
       build_incidence(s.n, f.contacts.i, f.contacts.j, &f.contact_pass.active(), contact_offsets_,
                       contact_entries_, fill_);
       incidence_version_ = f.contact_pass.version();
