@@ -119,6 +119,7 @@ protected:
     s.nb = f.bonds.size();
     s.bond_blocks = block_count(s.nb);
     f.bond_pass.partials().resize(2 * s.bond_blocks);
+    f.bond_pass.prepare(f.bonds);
     contact_rows_.resize(f.contacts.size());
     if (broken_.size() < std::size_t(threads)) broken_.resize(std::size_t(threads));
     for (auto& list : broken_)
@@ -194,7 +195,7 @@ protected:
     for (const auto& list : broken_) breaks.insert(breaks.end(), list.begin(), list.end());
     previous_active_ = f.contact_pass.active();
     f.record_breakage();
-    if (f.refresh_contacts()) {
+    if (f.refresh_contacts() || incidence_version_ != f.contact_pass.version()) {
       build_incidence(s.n, f.contacts.i, f.contacts.j, &f.contact_pass.active(), contact_offsets_,
                       contact_entries_, fill_);
       incidence_version_ = f.contact_pass.version();
