@@ -87,4 +87,20 @@ inline bdem::ConcreteParameters small_sample_concrete() {
   return p;
 }
 
+// Concrete whose bonds break and leave (crack faces off, the law's
+// default) within a short protocol: exponential softening, sigma_c 60 MPa.
+inline bdem::ConcreteParameters removing_concrete() {
+  bdem::ConcreteParameters m;
+  for (auto* b : {&m.mortar, &m.itz}) {
+    b->softening = bdem::SofteningShape::exponential;
+    b->tension_softening = 2e-3;
+    b->shear_softening = 2e-3;
+    b->compression_softening = 1e-3;
+    b->sigma_c = 60e6;
+    b->crack_faces = false;
+  }
+  m.bonding.gamma = 0.5;
+  return m;
+}
+
 }  // namespace fixtures

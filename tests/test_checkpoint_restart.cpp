@@ -46,19 +46,6 @@ Packing<double> small_packing() {
   return fixtures::small_concrete_packing(0.016, 0.032, 3e-3, 4.5e-3, 0.5);
 }
 
-ConcreteParameters softening_concrete() {
-  ConcreteParameters m;
-  for (auto* b : {&m.mortar, &m.itz}) {
-    b->softening = SofteningShape::exponential;
-    b->tension_softening = 2e-3;
-    b->shear_softening = 2e-3;
-    b->compression_softening = 1e-3;
-    b->sigma_c = 60e6;
-  }
-  m.bonding.gamma = 0.5;
-  return m;
-}
-
 void write_bytes(const fs::path& p, const std::string& s) {
   std::ofstream(p, std::ios::binary | std::ios::trunc) << s;
 }
@@ -96,7 +83,7 @@ int main() {
   fs::create_directories(dir);
 
   const auto packing = small_packing();
-  const auto model = softening_concrete();
+  const auto model = fixtures::removing_concrete();
   const Protocol protocol = Protocol::cyclic(2e-3, {0.5, 1.0, 1.5}, 0.5e6);
   CompressionTestSettings ts;
   ts.strain_rate = 5;

@@ -73,22 +73,6 @@ void store_rows() {
 }
 #endif
 
-// The removing law: crack faces off (the law's default), softening scales
-// that break bonds in a short protocol.
-ConcreteParameters removing_concrete() {
-  ConcreteParameters m;
-  for (auto* b : {&m.mortar, &m.itz}) {
-    b->softening = SofteningShape::exponential;
-    b->tension_softening = 2e-3;
-    b->shear_softening = 2e-3;
-    b->compression_softening = 1e-3;
-    b->sigma_c = 60e6;
-    b->crack_faces = false;
-  }
-  m.bonding.gamma = 0.5;
-  return m;
-}
-
 struct Result {
   std::vector<CurveRow> rows;
   std::vector<CycleRecord> cycles;
@@ -100,7 +84,7 @@ struct Result {
 // break step).
 Result run(ForceScheme scheme, int threads, bool compact_every_step = false) {
   const auto packing = fixtures::small_concrete_packing(0.016, 0.032, 3e-3, 4.5e-3, 0.5);
-  const auto model = removing_concrete();
+  const auto model = fixtures::removing_concrete();
   SimulationSettings<double> ss;
   ss.local_damping = 0.3;
   ss.adaptive_time_step = true;  // (the stiffness of the bonds left after breaks)
