@@ -71,36 +71,40 @@ inline bdem::Packing<double> small_concrete_packing(double diameter, double heig
   return bdem::generate_packing(ps);
 }
 
-// Concrete parameters for the small packing above: exponential softening
-// with scales that give a gradual post-peak branch at this size, gamma 0.5.
-inline bdem::ConcreteParameters small_sample_concrete() {
+// Exponential softening with scales that give a gradual post-peak branch
+// on the small packing above, gamma 0.5.
+inline bdem::ConcreteParameters softening_concrete() {
   bdem::ConcreteParameters p;
   for (auto* b : {&p.mortar, &p.itz}) {
     b->softening = bdem::SofteningShape::exponential;
     b->tension_softening = 2e-3;
     b->shear_softening = 2e-3;
     b->compression_softening = 1e-3;
-    b->mu_b = 0.8;
-    b->mu_r = 0.5;
   }
   p.bonding.gamma = 0.5;
   return p;
 }
 
+// Concrete parameters for the small packing: the softening above with
+// bond friction 0.8 and residual friction 0.5.
+inline bdem::ConcreteParameters small_sample_concrete() {
+  auto p = softening_concrete();
+  for (auto* b : {&p.mortar, &p.itz}) {
+    b->mu_b = 0.8;
+    b->mu_r = 0.5;
+  }
+  return p;
+}
+
 // Concrete whose bonds break and leave (crack faces off, the law's
-// default) within a short protocol: exponential softening, sigma_c 60 MPa.
+// default) within a short protocol: the softening above, sigma_c 60 MPa.
 inline bdem::ConcreteParameters removing_concrete() {
-  bdem::ConcreteParameters m;
-  for (auto* b : {&m.mortar, &m.itz}) {
-    b->softening = bdem::SofteningShape::exponential;
-    b->tension_softening = 2e-3;
-    b->shear_softening = 2e-3;
-    b->compression_softening = 1e-3;
+  auto p = softening_concrete();
+  for (auto* b : {&p.mortar, &p.itz}) {
     b->sigma_c = 60e6;
     b->crack_faces = false;
   }
-  m.bonding.gamma = 0.5;
-  return m;
+  return p;
 }
 
 }  // namespace fixtures
