@@ -107,9 +107,6 @@ inline double shape_ratio(const MonotonicResponse& r) { return r.f_c / (r.E * r.
 // sigma(2 eps_c) / f_c, floored at 1 % (a branch that fell to nothing still
 // has a logarithm for the search).
 inline double branch_ratio(const MonotonicResponse& r) { return std::max(r.stress_2 / r.f_c, 0.01); }
-// The tension ratios that both scalings keep: f_t / f_c and G_F / (f_t eps_c) [m].
-inline double strength_ratio(double f_t, double f_c) { return f_t / f_c; }
-inline double fracture_length(double G_F, double f_t, double eps_c) { return G_F / (f_t * eps_c); }
 
 inline void score_run(CalibrationRun& run, const MonotonicTargets& t, const TensionTargets& tension) {
   const auto& r = run.response;
@@ -164,7 +161,7 @@ inline double fitted_ratio(CalibrationFactor f, const CalibrationRun& r) {
     case CalibrationFactor::alpha: return m.nu;
     case CalibrationFactor::q: return std::log(shape_ratio(m));
     case CalibrationFactor::d: return std::log(branch_ratio(m));
-    case CalibrationFactor::t: return std::log(strength_ratio(r.tension.f_t, m.f_c));
+    case CalibrationFactor::t: return std::log(r.tension.f_t / m.f_c);
   }
   return NAN;
 }
@@ -173,7 +170,7 @@ inline double target_ratio(CalibrationFactor f, const MonotonicTargets& t, const
     case CalibrationFactor::alpha: return t.nu;
     case CalibrationFactor::q: return std::log(t.f_c / (t.E * t.eps_c));
     case CalibrationFactor::d: return std::log(t.stress(2 * t.eps_c) / t.f_c);
-    case CalibrationFactor::t: return std::log(strength_ratio(tension.f_t, t.f_c));
+    case CalibrationFactor::t: return std::log(tension.f_t / t.f_c);
   }
   return NAN;
 }
